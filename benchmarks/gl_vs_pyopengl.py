@@ -8,7 +8,8 @@ glFinish (and on shadelab the read-back) included in every time:
   second;
 * vertex arrays, glVertexPointer + glNormalPointer + glDrawElements of a finer sphere:
   triangles per second, beside the stages the GL path drives, timed alone on the same data:
-  shadelab.raster.draw_triangles (the rasterizer's own speed) and shadelab.lighting.shade.
+  the rasterizer's vertex stage (transform and lighting, shadelab.raster.vertex) and
+  shadelab.raster.draw_triangles: the rasterizer's own speed.
 
 Each is timed after a warm-up run (Numba compiles on first use), best of seven; shadelab is
 timed before Mesa is loaded into the process.
@@ -29,7 +30,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from tests.reference.oracles import mesa_available, mesa_render  # noqa: E402
 
-from shadelab import gl, lighting, raster  # noqa: E402
+from shadelab import gl, lighting, raster, transform  # noqa: E402
+from shadelab.raster.vertex import light_vertices, to_eye  # noqa: E402
+from shadelab.scratch import Scratch  # noqa: E402
 from shadelab.scene.primitives import uvsphere  # noqa: E402
 
 def best_of(run: Callable[[], None], repeats: int = 7) -> float:
@@ -110,10 +113,11 @@ def on_shadelab(draw: Callable[[], None], size: int) -> float:
 
 
 def stages_alone(vertices: np.ndarray, triangles: np.ndarray, size: int) -> tuple[float, float]:
-    """Times of shadelab.lighting.shade on the vertices and of shadelab.raster.draw_triangles
-    on the triangles (transformed and lit beforehand): the stages the GL path drives."""
-    clip = np.hstack([vertices / 1.2, np.ones((len(vertices), 1))]).astype(np.float64)
-    clip[:, 2] *= -0.6
+    """Times of the rasterizer's own stages called directly on the same mesh, light, material
+    and buffers as the GL path: the vertex stage (shadelab.raster.vertex's to_eye and
+    light_vertices) and shadelab.raster.draw_triangles."""
+    positions = vertices.astype(np.float64)
+    modelview, projection = transform.identity(), transform.ortho(-1.2, 1.2, -1.2, 1.2, -2, 2)
     lights = np.zeros((1, lighting.LIGHT_FIELDS))
     lights[0, :4] = (1.0, 1.0, 2.0, 0.0)
     lights[0, lighting.L_SPOT_CUTOFF], lights[0, lighting.L_SPOT_COS_CUTOFF] = 180.0, -1.0
@@ -121,10 +125,20 @@ def stages_alone(vertices: np.ndarray, triangles: np.ndarray, size: int) -> tupl
     lights[0, lighting.L_ATTENUATION] = 1.0
     material = np.zeros((2, lighting.MATERIAL_FIELDS))
     material[:, :3], material[:, 3:6], material[:, 6:9], material[:, 12] = 0.2, 0.8, 0.5, 30.0
-    shading = best_of(lambda: lighting.shade(vertices, vertices, lights, material))
-    colors = lighting.shade(vertices, vertices, lights, material).color
-    state = raster.RasterState()
     fb = raster.Framebuffer(size, size)
+    scratch = Scratch()
+
+    def vertex_stage() -> tuple[np.ndarray, np.ndarray]:
+        eye, normals, clip = to_eye(positions, positions, modelview, projection, unit=False,
+                                    scratch=scratch)
+        colors, _ = light_vertices(eye, normals, 0, lighting.INFINITE_VIEWER_EYE, lights,
+                                   material, np.full(3, 0.2), "blinn", False, False,
+                                   scratch=scratch)
+        return clip, colors
+
+    shading = best_of(vertex_stage)
+    clip, colors = vertex_stage()
+    state = raster.RasterState()
     drawing = best_of(lambda: (fb.clear((0, 0, 0, 0), 1.0),
                                raster.draw_triangles(fb, state, clip, colors, None, triangles)))
     return shading, drawing
@@ -170,10 +184,10 @@ def main() -> None:
     print(f"  glDrawElements         PyOpenGL+Mesa {rate(mesa_arrays):8.2f} M triangles/s   "
           f"shadelab {rate(ours_arrays):8.2f} M triangles/s   "
           f"shadelab / Mesa = {mesa_arrays / ours_arrays:5.2f}")
-    print(f"  the stages alone: raster.draw_triangles {rate(drawing):6.2f} M triangles/s "
-          f"({drawing * 1e3:.1f} ms), lighting.shade {shading * 1e3:.1f} ms; the GL path "
-          f"{ours_arrays * 1e3:.1f} ms = {ours_arrays / drawing:4.2f} x the rasterizer's time, "
-          f"{ours_arrays / (drawing + shading):4.2f} x rasterizer + lighting")
+    print(f"  the stages alone: vertex stage {shading * 1e3:.1f} ms + raster.draw_triangles "
+          f"{drawing * 1e3:.1f} ms = {(shading + drawing) * 1e3:.1f} ms "
+          f"({rate(shading + drawing):.2f} M triangles/s); the GL path {ours_arrays * 1e3:.1f} ms "
+          f"= {ours_arrays / (drawing + shading):4.2f} x the stages' time")
 
 if __name__ == "__main__":
     main()

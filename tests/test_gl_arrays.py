@@ -96,3 +96,27 @@ def test_short_arrays_and_missing_vertex_array(ctx) -> None:
     gl.glVertexPointer(3, gl.GL_FLOAT, 0, np.zeros(6, np.float32))
     with pytest.raises(gl.GLArgumentError, match="holds 24 bytes"):
         gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+
+
+def test_draws_after_a_bigger_one_reuse_its_buffers_without_its_leftovers(ctx) -> None:
+    """The per-draw arrays live in reused scratch buffers (the context's and the
+    framebuffer's); a small draw after a big one gives the pixels it gives on a fresh
+    context."""
+    expected = immediate(gl.GL_TRIANGLES, INDICES)
+    rng = np.random.default_rng(11)
+    big = rng.uniform(-1.0, 1.0, size=(3000, 3)).astype(np.float32)
+    for array in (gl.GL_VERTEX_ARRAY, gl.GL_NORMAL_ARRAY, gl.GL_COLOR_ARRAY):
+        gl.glEnableClientState(array)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, big)
+    gl.glNormalPointer(gl.GL_FLOAT, 0, big)
+    gl.glColorPointer(3, gl.GL_FLOAT, 0, np.abs(big))
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, len(big))
+    assert ctx.rgba8()[..., :3].any()
+    clip = ctx.scratch.array("clip", (1, 4))
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glVertexPointer(3, gl.GL_DOUBLE, 0, VERTICES)
+    gl.glNormalPointer(gl.GL_DOUBLE, 0, NORMALS)
+    gl.glColorPointer(3, gl.GL_DOUBLE, 0, COLORS)
+    gl.glDrawElementsui(gl.GL_TRIANGLES, np.array(INDICES, dtype=np.uint32))
+    assert gl.glReadPixels(0, 0, 24, 24, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE) == expected
+    assert np.shares_memory(clip, ctx.scratch.array("clip", (1, 4)))

@@ -147,16 +147,23 @@ def combine(terms: np.ndarray, separate_specular: bool, clamp: bool, out: np.nda
             out[c] = min(max(primary + secondary, 0.0), 1.0)
 
 
+@njit(cache=True, inline="always")
+def _at(values: np.ndarray, k: int) -> int:
+    """Point k's row of an array given per point, or row 0 of one given once for all."""
+    return np.int64(k) if values.shape[0] > 1 else np.int64(0)  # one integer type (prange's
+    # index is unsigned, and Numba unifies uint64 with int64 as float64)
+
+
 @njit(cache=True, parallel=True)
 def _shade_many(points: np.ndarray, normals: np.ndarray, sides: np.ndarray, viewer: np.ndarray,
                 lights: np.ndarray, visibility: np.ndarray, materials: np.ndarray,
-                material_of_point: np.ndarray, global_ambient: np.ndarray, phong: bool,
-                separate_specular: bool, clamp: bool, colors: np.ndarray,
-                terms: np.ndarray) -> None:
+                global_ambient: np.ndarray, phong: bool, separate_specular: bool, clamp: bool,
+                colors: np.ndarray, terms: np.ndarray) -> None:
     for k in prange(points.shape[0]):
         shade_terms(points[k, 0], points[k, 1], points[k, 2], normals[k, 0], normals[k, 1],
-                    normals[k, 2], sides[k], viewer, lights, visibility[k],
-                    materials[material_of_point[k]], global_ambient, phong, terms[k])
+                    normals[k, 2], sides[_at(sides, k)], viewer, lights,
+                    visibility[_at(visibility, k)], materials[_at(materials, k)],
+                    global_ambient, phong, terms[k])
         combine(terms[k], separate_specular, clamp, colors[k])
 
 
@@ -191,23 +198,22 @@ def shade(points: np.ndarray, normals: np.ndarray, lights: np.ndarray, material:
         raise ValueError(f"points {points.shape} and normals {normals.shape} differ in shape")
     n = len(points)
     lights = np.ascontiguousarray(lights, dtype=np.float64).reshape(-1, LIGHT_FIELDS)
-    sides_arr = np.broadcast_to(np.asarray(sides, dtype=np.int64), (n,)).copy()
+    sides_arr = np.asarray(sides, dtype=np.int64).reshape(-1)
+    if len(sides_arr) not in (1, n):
+        raise ValueError(f"sides must be one value or one per point ({n}), not {len(sides_arr)}")
     if visibility is None:
-        visibility = np.ones((n, len(lights)))
-    visibility = np.ascontiguousarray(np.broadcast_to(visibility, (n, len(lights))),
-                                      dtype=np.float64)
+        visibility = np.ones((1, len(lights)))
+    else:
+        visibility = np.ascontiguousarray(np.broadcast_to(visibility, (n, len(lights))),
+                                          dtype=np.float64)
     materials = np.ascontiguousarray(material, dtype=np.float64)
     if materials.shape == (2, MATERIAL_FIELDS):
-        materials, material_of_point = materials[None], np.zeros(n, dtype=np.int64)
-    elif materials.shape == (n, 2, MATERIAL_FIELDS):
-        material_of_point = np.arange(n, dtype=np.int64)
-    else:
+        materials = materials[None]
+    elif materials.shape != (n, 2, MATERIAL_FIELDS):
         raise ValueError(f"material must be (2, {MATERIAL_FIELDS}) or ({n}, 2, "
                          f"{MATERIAL_FIELDS}), not {materials.shape}")
-    colors = np.empty((n, 3))
-    terms = np.empty((n, 4, 3))
+    colors, terms = np.empty((n, 3)), np.empty((n, 4, 3))
     _shade_many(points, normals, sides_arr, np.asarray(viewer, dtype=np.float64), lights,
-                visibility, materials, material_of_point,
-                np.asarray(global_ambient, dtype=np.float64), specular == "phong",
-                separate_specular, clamp, colors, terms)
+                visibility, materials, np.asarray(global_ambient, dtype=np.float64),
+                specular == "phong", separate_specular, clamp, colors, terms)
     return Shaded(colors, terms[:, 0], terms[:, 1], terms[:, 2], terms[:, 3])

@@ -90,5 +90,9 @@ def ortho(left: float, right: float, bottom: float, top: float,
 
 
 def normal_matrix(model_view: np.ndarray) -> np.ndarray:
-    """The inverse transpose of the upper 3x3, which carries normals as OpenGL does."""
-    return np.linalg.inv(np.asarray(model_view, dtype=np.float64)[:3, :3]).T
+    """The inverse transpose of the upper 3x3, which carries normals as OpenGL does; the
+    identity when that 3x3 is singular, as in Mesa."""
+    try:
+        return np.linalg.inv(np.asarray(model_view, dtype=np.float64)[:3, :3]).T
+    except np.linalg.LinAlgError:
+        return np.eye(3)

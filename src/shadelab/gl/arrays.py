@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..raster.pipeline import index_bounds
 from . import constants as C
 from .api import DRAW, QUERY, command
 from .assembly import INDEXED_QUADS
@@ -198,20 +199,22 @@ def _arrays_draw(ctx, mode: int, first: int, count: int):
 
 
 def _indexed(ctx, mode: int, index: np.ndarray, sizes: list[int]):
-    """Each vertex referenced by `index` once, the indices as elements, in primitives of
-    `sizes` elements: (mode, vertices, elements, sizes), or None."""
+    """Each vertex referenced by `index` (integers) once, the indices as int64 elements, in
+    primitives of `sizes` elements: (mode, vertices, elements, sizes), or None."""
     if not len(index):
         return None
     mode = INDEXED_QUADS if mode == C.GL_QUADS else mode
-    low, high = int(index.min()), int(index.max())
+    elements = np.empty(len(index), dtype=np.int64)
+    low, high = index_bounds(index, elements)
     if high - low < 4 * len(index):
         vertices = _vertices(ctx, low, high - low + 1)
-        return None if vertices is None else (mode, vertices, index - low if low else index,
-                                              sizes)
+        if low:
+            elements -= low
+        return None if vertices is None else (mode, vertices, elements, sizes)
     used, elements = np.unique(index, return_inverse=True)
     vertices = _vertices(ctx, 0, high + 1)
-    return None if vertices is None else (mode, vertices.select(used), elements.reshape(-1),
-                                          sizes)
+    return None if vertices is None else (mode, vertices.select(used),
+                                          elements.reshape(-1), sizes)
 
 
 def _elements_draw(ctx, mode: int, count: int, type: int, indices):
@@ -222,7 +225,7 @@ def _elements_draw(ctx, mode: int, count: int, type: int, indices):
         raise invalid_enum("type", type,
                            "GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT")
     try:
-        index = np.asarray(indices, dtype=GL_TYPES[type]).reshape(-1)[:count].astype(np.int64)
+        index = np.asarray(indices, dtype=GL_TYPES[type]).reshape(-1)[:count]
     except (TypeError, ValueError):
         raise GLArgumentError("glDrawElements indices must be an array of integers") from None
     if len(index) < count:

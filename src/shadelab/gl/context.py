@@ -12,6 +12,7 @@ from typing import Any, Callable
 import numpy as np
 
 from ..raster import Framebuffer
+from ..scratch import Scratch
 from . import api, immediate
 from . import constants as C
 from .capabilities import initial_caps
@@ -44,6 +45,7 @@ class Context:
         self.arrays: dict[int, Any] = {}
         self.list_errors: list[tuple[GLFault, Callable, tuple]] = []
         self.present: Callable[[str], None] | None = None
+        self.scratch = Scratch()  # a draw's eye-space vertices and colours, reused (see draw)
         self.make_current()
 
     @property

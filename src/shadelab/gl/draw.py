@@ -15,8 +15,8 @@ from .assembly import LINES, POINTS, TRIANGLES, Run, runs
 from .lighting_state import DIFFUSE
 from .raster_settings import raster_state
 from .stream import Geometry
-from .vertex import (Lit, Materials, enabled_lights, eye_normals, lit_colors, packed_material,
-                     transform, viewer)
+from .vertex import (Lit, Materials, enabled_lights, eye_space, lit_colors, packed_material,
+                     viewer)
 
 
 def draw_geometry(ctx, geometry: Geometry) -> None:
@@ -24,13 +24,13 @@ def draw_geometry(ctx, geometry: Geometry) -> None:
     if ctx.settings.viewport[2] == 0 or ctx.settings.viewport[3] == 0:
         return
     state = raster_state(ctx)
-    eye, clip = transform(ctx.matrices.modelview(), ctx.matrices.projection(), geometry.positions)
     lighting = ctx.caps[C.GL_LIGHTING]
     phong = lighting and ctx.settings.shade_model == C.GL_PHONG_WIN
     flat = ctx.settings.shade_model == C.GL_FLAT
-    normals = materials = None
+    eye, normals, clip = eye_space(ctx, geometry.positions,
+                                   geometry.normals if lighting else None)
+    materials = None
     if lighting:
-        normals = eye_normals(ctx, geometry.normals)
         materials = Materials(ctx, geometry)
         lit = lit_colors(ctx, eye, normals, materials)
     else:

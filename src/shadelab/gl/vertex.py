@@ -1,13 +1,15 @@
-"""Per-vertex processing of a batch: eye space, normals, and lighting by shadelab.lighting.
+"""Per-vertex processing of a batch: eye space, normals and lighting, by the rasterizer's
+vertex stage (shadelab.raster.vertex) and shadelab.lighting.
 
 Normals go to eye space by the inverse transpose of the modelview's upper 3x3 (identity when it
 is singular, as in Mesa), then GL_NORMALIZE makes them unit length or GL_RESCALE_NORMAL divides
-them by the length of the inverse's third row, as OpenGL specifies. Lighting is
-shadelab.lighting's: when all vertices share one material, `shade` gives their colours; when
-they do not (glColor under GL_COLOR_MATERIAL, glMaterial between glBegin and glEnd), `shade`
+them by the length of the inverse's third row, as OpenGL specifies. When all vertices share one
+material, the vertex stage's `light_vertices` gives their colours; when they do not (glColor
+under GL_COLOR_MATERIAL, glMaterial between glBegin and glEnd), shadelab.lighting's `shade`
 evaluates the terms with a unit material (each term is linear in its material coefficient) and
 they are multiplied by each vertex's own material. Eye positions use (x, y, z) without dividing
-by w, as Mesa's fixed-function program does.
+by w, as Mesa's fixed-function program does. A draw's per-vertex arrays live in the context's
+scratch buffers (shadelab.scratch): they are used up by the draw that makes them.
 
 With GL_SEPARATE_SPECULAR_COLOR the clamped primary and secondary colours are interpolated
 apart and summed per fragment; their per-vertex sum is passed unclamped (up to 2), which the
@@ -22,6 +24,8 @@ import numpy as np
 from numba import njit, prange
 
 from .. import lighting as L
+from .. import transform
+from ..raster.vertex import light_vertices, to_eye
 from . import constants as C
 from .lighting_state import AMBIENT, DIFFUSE, EMISSION, SHININESS, SPECULAR
 from .stream import Geometry
@@ -33,54 +37,6 @@ class Lit:
 
     front: np.ndarray
     back: np.ndarray | None
-
-
-@njit(cache=True, parallel=True)
-def _apply(matrix: np.ndarray, rows: np.ndarray, out: np.ndarray) -> None:
-    for i in prange(rows.shape[0]):
-        for r in range(matrix.shape[0]):
-            total = 0.0
-            for c in range(matrix.shape[1]):
-                total += matrix[r, c] * rows[i, c]
-            out[i, r] = total
-
-
-def apply(matrix: np.ndarray, rows: np.ndarray) -> np.ndarray:
-    """`matrix` times each row vector (N, k): rows @ matrix.T, in one pass over the rows
-    (BLAS's threads cost more than the product for k = 3 or 4)."""
-    out = np.empty((len(rows), matrix.shape[0]))
-    _apply(np.ascontiguousarray(matrix, dtype=np.float64),
-           np.ascontiguousarray(rows, dtype=np.float64), out)
-    return out
-
-
-@njit(cache=True, inline="always")
-def _dot(matrix: np.ndarray, r: int, x: float, y: float, z: float, w: float) -> float:
-    """Row r of `matrix` times (x, y, z, w), summed in _apply's order (so the same values)."""
-    return 0.0 + matrix[r, 0] * x + matrix[r, 1] * y + matrix[r, 2] * z + matrix[r, 3] * w
-
-
-@njit(cache=True, parallel=True)
-def _transform(modelview: np.ndarray, projection: np.ndarray, rows: np.ndarray,
-               eye: np.ndarray, clip: np.ndarray) -> None:
-    for i in prange(rows.shape[0]):
-        x, y, z, w = rows[i, 0], rows[i, 1], rows[i, 2], rows[i, 3]
-        ex, ey = _dot(modelview, 0, x, y, z, w), _dot(modelview, 1, x, y, z, w)
-        ez, ew = _dot(modelview, 2, x, y, z, w), _dot(modelview, 3, x, y, z, w)
-        eye[i, 0], eye[i, 1], eye[i, 2] = ex, ey, ez
-        for r in range(4):
-            clip[i, r] = _dot(projection, r, ex, ey, ez, ew)
-
-
-def transform(modelview: np.ndarray, projection: np.ndarray, positions: np.ndarray
-              ) -> tuple[np.ndarray, np.ndarray]:
-    """Eye-space points (N, 3) and clip coordinates (N, 4) of positions (N, 4), in one pass:
-    apply(projection, apply(modelview, positions)) without the intermediate array."""
-    eye, clip = np.empty((len(positions), 3)), np.empty((len(positions), 4))
-    _transform(np.ascontiguousarray(modelview, dtype=np.float64),
-               np.ascontiguousarray(projection, dtype=np.float64),
-               np.ascontiguousarray(positions, dtype=np.float64), eye, clip)
-    return eye, clip
 
 
 @njit(cache=True, parallel=True)
@@ -100,27 +56,18 @@ def widen(values: np.ndarray, tail: tuple[float, float, float, float]) -> np.nda
     return out
 
 
-def normal_matrix(modelview: np.ndarray) -> np.ndarray:
-    """The inverse of the upper 3x3 (identity if singular); normals are carried by its
-    transpose."""
-    try:
-        return np.linalg.inv(modelview[:3, :3])
-    except np.linalg.LinAlgError:
-        return np.eye(3)
-
-
-def eye_normals(ctx, normals: np.ndarray) -> np.ndarray:
-    """Normals in eye space with GL_NORMALIZE / GL_RESCALE_NORMAL applied."""
-    inverse = normal_matrix(ctx.matrices.modelview())
-    out = apply(inverse.T, normals)
-    if ctx.caps[C.GL_NORMALIZE]:
-        length = np.linalg.norm(out, axis=1, keepdims=True)
-        out = np.divide(out, length, out=np.zeros_like(out), where=length > 0)
-    elif ctx.caps[C.GL_RESCALE_NORMAL]:
-        scale = np.linalg.norm(inverse[2])
-        if scale > 1e-6:
-            out = out / scale
-    return out
+def eye_space(ctx, positions: np.ndarray, normals: np.ndarray | None
+              ) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+    """Eye-space points (N, 3), normals (N, 3; None when not given) with GL_NORMALIZE /
+    GL_RESCALE_NORMAL applied, and clip coordinates (N, 4) of positions (N, 4): the
+    rasterizer's vertex stage, into the context's scratch buffers."""
+    modelview = ctx.matrices.modelview()
+    unit, divisor = bool(ctx.caps[C.GL_NORMALIZE]), 1.0
+    if not unit and ctx.caps[C.GL_RESCALE_NORMAL]:
+        scale = float(np.linalg.norm(transform.normal_matrix(modelview)[:, 2]))
+        divisor = scale if scale > 1e-6 else 1.0
+    return to_eye(positions, normals, modelview, ctx.matrices.projection(), unit=unit,
+                  divisor=divisor, scratch=ctx.scratch)
 
 
 class Materials:
@@ -172,20 +119,20 @@ def lit_colors(ctx, points: np.ndarray, normals: np.ndarray, materials: Material
 
 def _side(ctx, points: np.ndarray, normals: np.ndarray, materials: Materials,
           lights: np.ndarray, view: np.ndarray, side: int) -> np.ndarray:
-    """Colours of one side: with one material for all vertices, shadelab.lighting's colours;
+    """Colours of one side: with one material for all vertices, the vertex stage's colours;
     otherwise the terms per unit material times each vertex's material."""
     n = len(points)
     ambient_rgb = ctx.lighting.model_ambient[:3]
     separate = ctx.lighting.color_control == C.GL_SEPARATE_SPECULAR_COLOR
     if materials.single is not None and not materials.tracked[0]:
-        shaded = L.shade(points, normals, lights, packed_material(materials.single),
-                         viewer=view, global_ambient=ambient_rgb, sides=side)
+        colors, terms = light_vertices(
+            points, normals, side, view, lights, packed_material(materials.single), ambient_rgb,
+            "blinn", False, separate, alpha=np.clip(materials.single[side, DIFFUSE, 3], 0.0, 1.0),
+            scratch=ctx.scratch)
         if separate:  # clamped apart, summed unclamped: see the module notes
-            primary = shaded.emission + shaded.ambient + shaded.diffuse
-            rgb = np.clip(primary, 0.0, 1.0) + np.clip(shaded.specular, 0.0, 1.0)
-        else:
-            rgb = shaded.color
-        return widen(rgb, (0.0, 0.0, 0.0, np.clip(materials.single[side, DIFFUSE, 3], 0.0, 1.0)))
+            colors[:, :3] = np.clip(terms[:, :3].sum(axis=1), 0.0, 1.0) + \
+                np.clip(terms[:, 3], 0.0, 1.0)
+        return colors
     terms = np.zeros((3, n, 3))
     shininess = materials.row(side, SHININESS)[..., 0]
     if shininess.ndim:

@@ -15,6 +15,8 @@ import numba
 import numpy as np
 from numba import njit, prange
 
+from ..scratch import Scratch
+
 TILE = 64
 CHUNKS_PER_THREAD = 4
 
@@ -133,16 +135,17 @@ def _schedule(cost: np.ndarray, order: np.ndarray, workers: int) -> tuple[np.nda
     return start, tiles
 
 
-def make_bins(counts: np.ndarray, box: np.ndarray, tiles_x: int,
+def make_bins(scratch: Scratch, counts: np.ndarray, box: np.ndarray, tiles_x: int,
               pieces_of: np.ndarray | None = None, first: np.ndarray | None = None,
               piece_box: np.ndarray | None = None) -> Bins:
     """Fill the bins from per-chunk tile counts (chunks, tiles) of the boxes (P, 4) and, for
-    primitives with pieces_of[p] = m >= 0, of their pieces first[m]:first[m + 1] (item P + j)."""
+    primitives with pieces_of[p] = m >= 0, of their pieces first[m]:first[m + 1] (item P + j);
+    the item list lives in `scratch` (the framebuffer's)."""
     per_tile = counts.sum(axis=0)
     start = np.zeros(len(per_tile) + 1, dtype=np.int64)
     np.cumsum(per_tile, out=start[1:])
     offsets = start[:-1][None, :] + np.cumsum(counts, axis=0) - counts
-    items = np.empty(int(start[-1]), dtype=np.int64)
+    items = scratch.array("bins", (int(start[-1]),), np.int64)
     if len(items):
         if pieces_of is None:
             pieces_of, first = np.zeros(0, dtype=np.int64), np.zeros(1, dtype=np.int64)
@@ -164,10 +167,10 @@ def clamped_boxes(x0: np.ndarray, y0: np.ndarray, x1: np.ndarray, y1: np.ndarray
     return np.ascontiguousarray(box, dtype=np.int32)
 
 
-def bin_boxes(box: np.ndarray, width: int, height: int) -> Bins:
+def bin_boxes(scratch: Scratch, box: np.ndarray, width: int, height: int) -> Bins:
     """Bin primitives by their pixel boxes (P, 4) int32 (x0, y0, x1, y1; x1 < x0: empty)."""
     tiles_x, tiles_y = tile_grid(width, height)
     counts = np.zeros((chunk_count(len(box)), tiles_x * tiles_y), dtype=np.int64)
     if len(box):
         count_bins(box, tiles_x, counts)
-    return make_bins(counts, box, tiles_x)
+    return make_bins(scratch, counts, box, tiles_x)

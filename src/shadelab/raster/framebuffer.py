@@ -13,6 +13,7 @@ from numba import njit, prange
 
 from ..image import Image
 from ..lighting import TERM_NAMES
+from ..scratch import Scratch
 from .state import RasterError
 
 DEPTH_BITS = 24
@@ -44,6 +45,7 @@ class Framebuffer:
     AOV planes: `object_id` (H, W) int32 (-1 where nothing was drawn), `normal` (H, W, 3) the
     eye-space normal lit, `terms` (H, W, 4, 3) the emission, ambient, diffuse and specular terms,
     `eye_depth` (H, W) the distance along the view axis (-z in eye space; inf where empty).
+    `scratch` holds the draw calls' per-vertex and per-triangle working arrays between draws.
     """
 
     def __init__(self, width: int, height: int, aovs: bool = False) -> None:
@@ -59,6 +61,7 @@ class Framebuffer:
         self.normal: np.ndarray | None = None
         self.terms: np.ndarray | None = None
         self.eye_depth: np.ndarray | None = None
+        self.scratch = Scratch()
         if aovs:
             self.object_id = np.full((self.height, self.width), -1, dtype=np.int32)
             self.normal = np.zeros((self.height, self.width, 3), dtype=np.float32)

@@ -135,7 +135,7 @@ def raster_segments(fb: Framebuffer, state: RasterState, vertices: Vertices,
     box = clamped_boxes(x.min(axis=1) // SUBPIXEL - reach, y.min(axis=1) // SUBPIXEL - reach,
                         x.max(axis=1) // SUBPIXEL + reach, y.max(axis=1) // SUBPIXEL + reach,
                         bounds)
-    bins = bin_boxes(box, fb.width, fb.height)
+    bins = bin_boxes(fb.scratch, box, fb.width, fb.height)
     _raster(bins.start, bins.items, bins.worker_start, bins.worker_tiles, bins.tiles_x, box,
             np.ascontiguousarray(segments), np.ascontiguousarray(facing, dtype=np.int8),
             np.ascontiguousarray(provoking, dtype=np.int64),

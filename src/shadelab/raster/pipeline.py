@@ -10,7 +10,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numba
 import numpy as np
+from numba import njit, prange
 
 from ..lighting import INFINITE_VIEWER_EYE, LIGHT_FIELDS, MATERIAL_FIELDS
 from . import fragment as F
@@ -67,6 +69,31 @@ def float_array(value: object, name: str, shape: tuple[int, ...]) -> np.ndarray:
     return np.ascontiguousarray(array)
 
 
+@njit(cache=True, parallel=True)
+def _bounds(values: np.ndarray, chunks: int, copy: np.ndarray) -> tuple[int, int]:
+    n = values.shape[0]
+    copying = copy.shape[0] == n
+    low, high = np.empty(chunks, dtype=np.int64), np.empty(chunks, dtype=np.int64)
+    for c in prange(chunks):
+        lo, hi = np.int64(values[n * c // chunks]), np.int64(values[n * c // chunks])
+        for i in range(n * c // chunks, n * (c + 1) // chunks):
+            v = np.int64(values[i])
+            lo, hi = min(lo, v), max(hi, v)
+            if copying:
+                copy[i] = v
+        low[c], high[c] = lo, hi
+    return low.min(), high.max()
+
+
+def index_bounds(values: np.ndarray, copy: np.ndarray | None = None) -> tuple[int, int]:
+    """The smallest and largest of integer values (any shape, at least one), in one pass that
+    also writes them as int64 into `copy` (same size) if given."""
+    flat = values.reshape(-1)
+    chunks = max(1, min(len(flat) // 65536, 4 * numba.get_num_threads()))
+    low, high = _bounds(flat, chunks, np.zeros(0, np.int64) if copy is None else copy)
+    return int(low), int(high)
+
+
 def index_array(value: object, name: str, width: int, count: int) -> np.ndarray:
     """Vertex indices (M, width) as int64, each in [0, count), or a RasterError."""
     array = np.asarray(value)
@@ -74,16 +101,27 @@ def index_array(value: object, name: str, width: int, count: int) -> np.ndarray:
         raise RasterError(f"{name} must be integer indices of shape (M, {width}), "
                           f"got {array.dtype} {array.shape}")
     array = np.ascontiguousarray(array, dtype=np.int64)
-    if array.size and (array.min() < 0 or array.max() >= count):
-        bad = int(array.max()) if array.max() >= count else int(array.min())
-        raise RasterError(f"{name} refers to vertex {bad}, outside 0..{count - 1}")
+    if array.size:
+        low, high = index_bounds(array)
+        if low < 0 or high >= count:
+            raise RasterError(f"{name} refers to vertex {high if high >= count else low}, "
+                              f"outside 0..{count - 1}")
     return array
+
+
+@njit(cache=True, parallel=True)
+def _non_finite(values: np.ndarray) -> int:
+    count = 0
+    for i in prange(values.shape[0]):
+        if not np.isfinite(values[i]):
+            count += 1
+    return count
 
 
 def clip_array(value: object) -> np.ndarray:
     """Clip coordinates (N, 4), finite, or a RasterError."""
     clip = float_array(value, "clip", (-1, 4))
-    if not np.isfinite(clip).all():
+    if _non_finite(clip.reshape(-1)):
         raise RasterError("clip coordinates must be finite (got NaN or infinity)")
     return clip
 
@@ -137,8 +175,10 @@ def make_vertices(fb: Framebuffer, state: RasterState, clip: np.ndarray,
     guard = guard_band(tuple(viewport))
     attrs = columns[0] if len(columns) == 1 else \
         np.concatenate(columns, axis=1) if columns else np.zeros((n, 0))
-    fx, fy = np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64)
-    z, q, codes = np.empty(n), np.empty(n), np.empty(n, dtype=np.int32)
+    scratch = fb.scratch
+    fx, fy = scratch.array("fx", (n,), np.int64), scratch.array("fy", (n,), np.int64)
+    z, q = scratch.array("z", (n,)), scratch.array("q", (n,))
+    codes = scratch.array("codes", (n,), np.int32)
     if n:
         window_vertices(clip, viewport, depth_range, guard, fx, fy, z, q, codes)
     return Vertices(clip, np.ascontiguousarray(attrs), fx, fy, z, q, codes, viewport,

@@ -69,7 +69,7 @@ def raster_points(fb: Framebuffer, state: RasterState, vertices: Vertices, point
     x0 = (vertices.fx[points] + HALF - size * HALF) // SUBPIXEL
     y0 = (vertices.fy[points] + HALF - size * HALF) // SUBPIXEL
     box = clamped_boxes(x0, y0, x0 + size - 1, y0 + size - 1, bounds)
-    bins = bin_boxes(box, fb.width, fb.height)
+    bins = bin_boxes(fb.scratch, box, fb.width, fb.height)
     _raster(bins.start, bins.items, bins.worker_start, bins.worker_tiles, bins.tiles_x, box,
             np.ascontiguousarray(points, dtype=np.int64),
             np.ascontiguousarray(facing, dtype=np.int8),

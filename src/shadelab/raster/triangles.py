@@ -158,8 +158,9 @@ def _classify(fb: Framebuffer, state: RasterState, vertices: Vertices, tris: np.
     n = len(tris)
     tiles_x, tiles_y = tile_grid(fb.width, fb.height)
     counts = np.zeros((chunk_count(n), tiles_x * tiles_y), dtype=np.int64)
-    kind, facing = np.empty(n, dtype=np.int8), np.empty(n, dtype=np.int8)
-    box = np.empty((n, 4), dtype=np.int32)
+    kind = fb.scratch.array("kind", (n,), np.int8)
+    facing = fb.scratch.array("facing", (n,), np.int8)
+    box = fb.scratch.array("box", (n, 4), np.int32)
     front_ccw, cull = state.front_face == "ccw", state.cull_code()
     filled = sum(1 << f for f, mode in enumerate(state.mode_codes()) if mode == MODE_FILL)
     bounds = np.array(state.pixel_bounds(fb.width, fb.height), dtype=np.int64)
@@ -289,8 +290,8 @@ def draw_triangles(fb: Framebuffer, state: RasterState, clip: np.ndarray,
                                    phong, aovs, fb, flat, two_sided)
     vertices = make_vertices(fb, state, clip, columns)
     prims, counts, tiles_x = _classify(fb, state, vertices, tris, edge_flags)
-    bins = make_bins(counts, prims.box[:prims.count], tiles_x, prims.pieces_of, prims.first,
-                     prims.box[prims.count:])
+    bins = make_bins(fb.scratch, counts, prims.box[:prims.count], tiles_x, prims.pieces_of,
+                     prims.first, prims.box[prims.count:])
     prims_provoking = provoking
     if flat and len(prims.source):
         prims_provoking = np.concatenate([provoking, provoking[prims.source]])

@@ -1,4 +1,5 @@
-"""The vertex stage of render_scene: world to eye and clip coordinates, lighting at the vertices.
+"""The vertex stage of render_scene and the OpenGL layer: eye and clip coordinates, lighting at
+the vertices.
 
 Both are single parallel passes over the vertices; lighting calls shadelab.lighting's
 `shade_terms` and `combine` (the one lighting equation) and writes RGBA colours (alpha 1) and,
@@ -15,21 +16,24 @@ from numba import njit, prange
 
 from .. import transform
 from ..lighting import combine, shade_terms
+from ..scratch import Scratch, array_in
 
 
 @njit(cache=True, parallel=True)
 def _to_eye(vertices: np.ndarray, normals: np.ndarray, view: np.ndarray,
-            normal_matrix: np.ndarray, projection: np.ndarray, points: np.ndarray,
-            eye_normals: np.ndarray, clip: np.ndarray) -> None:
+            normal_matrix: np.ndarray, projection: np.ndarray, unit: bool, divisor: float,
+            points: np.ndarray, eye_normals: np.ndarray, clip: np.ndarray) -> None:
     with_normals = normals.shape[0] == vertices.shape[0]
     for i in prange(vertices.shape[0]):
         x, y, z = vertices[i, 0], vertices[i, 1], vertices[i, 2]
+        w = vertices[i, 3] if vertices.shape[1] == 4 else 1.0
         for r in range(3):
-            points[i, r] = view[r, 0] * x + view[r, 1] * y + view[r, 2] * z + view[r, 3]
+            points[i, r] = view[r, 0] * x + view[r, 1] * y + view[r, 2] * z + view[r, 3] * w
         ex, ey, ez = points[i, 0], points[i, 1], points[i, 2]
+        ew = view[3, 0] * x + view[3, 1] * y + view[3, 2] * z + view[3, 3] * w
         for r in range(4):
             clip[i, r] = (projection[r, 0] * ex + projection[r, 1] * ey + projection[r, 2] * ez
-                          + projection[r, 3])
+                          + projection[r, 3] * ew)
         if with_normals:
             nx, ny, nz = normals[i, 0], normals[i, 1], normals[i, 2]
             length = 0.0
@@ -37,31 +41,42 @@ def _to_eye(vertices: np.ndarray, normals: np.ndarray, view: np.ndarray,
                 eye_normals[i, r] = (normal_matrix[r, 0] * nx + normal_matrix[r, 1] * ny
                                      + normal_matrix[r, 2] * nz)
                 length += eye_normals[i, r] ** 2
-            length = math.sqrt(length)
-            if length > 0.0:
+            by = math.sqrt(length) if unit else divisor
+            if by > 0.0:
                 for r in range(3):
-                    eye_normals[i, r] /= length
+                    eye_normals[i, r] /= by
 
 
 def to_eye(vertices: np.ndarray, normals: np.ndarray | None, view: np.ndarray,
-           projection: np.ndarray) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
-    """Eye-space points (V, 3), unit eye-space normals (V, 3) (by the inverse transpose of the
-    view matrix; None without normals) and clip coordinates (V, 4)."""
+           projection: np.ndarray, *, unit: bool = True, divisor: float = 1.0,
+           scratch: Scratch | None = None
+           ) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+    """Eye-space points (V, 3), eye-space normals (V, 3) (by the inverse transpose of the view
+    matrix; None without normals) and clip coordinates (V, 4) of vertices (V, 3) or, with w,
+    (V, 4), in one pass.
+
+    The normals are made unit length (`unit`) or divided by `divisor` (1: left as they come
+    out, as OpenGL without GL_NORMALIZE). Eye points are (x, y, z) of the eye-space vertex,
+    not divided by its w, as Mesa's fixed-function program uses them. With `scratch` the
+    arrays are its buffers "eye", "eye_normals" and "clip" (reused by the next call).
+    """
     n = len(vertices)
-    points, clip = np.empty((n, 3)), np.empty((n, 4))
-    eye_normals = np.empty((n if normals is not None else 0, 3))
+    points, clip = array_in(scratch, "eye", (n, 3)), array_in(scratch, "clip", (n, 4))
+    eye_normals = array_in(scratch, "eye_normals", (n if normals is not None else 0, 3))
     _to_eye(np.ascontiguousarray(vertices, dtype=np.float64),
             np.zeros((0, 3)) if normals is None else np.ascontiguousarray(normals, np.float64),
             np.ascontiguousarray(view, dtype=np.float64),
             np.ascontiguousarray(transform.normal_matrix(view)),
-            np.ascontiguousarray(projection, dtype=np.float64), points, eye_normals, clip)
+            np.ascontiguousarray(projection, dtype=np.float64), unit, float(divisor), points,
+            eye_normals, clip)
     return points, (eye_normals if normals is not None else None), clip
 
 
 @njit(cache=True, parallel=True)
 def _light(points: np.ndarray, normals: np.ndarray, side: int, viewer: np.ndarray,
            lights: np.ndarray, material: np.ndarray, ambient: np.ndarray, phong: bool,
-           separate_specular: bool, chunks: int, colors: np.ndarray, terms: np.ndarray) -> None:
+           separate_specular: bool, alpha: float, chunks: int, colors: np.ndarray,
+           terms: np.ndarray) -> None:
     n = points.shape[0]
     with_terms = terms.shape[0] == n
     for chunk in prange(chunks):
@@ -73,7 +88,7 @@ def _light(points: np.ndarray, normals: np.ndarray, side: int, viewer: np.ndarra
                         normals[i, 2], side, viewer, lights, visibility, material, ambient,
                         phong, scratch)
             combine(scratch, separate_specular, True, rgb)
-            colors[i, 0], colors[i, 1], colors[i, 2], colors[i, 3] = rgb[0], rgb[1], rgb[2], 1.0
+            colors[i, 0], colors[i, 1], colors[i, 2], colors[i, 3] = rgb[0], rgb[1], rgb[2], alpha
             if with_terms:
                 for t in range(4):
                     for c in range(3):
@@ -82,15 +97,17 @@ def _light(points: np.ndarray, normals: np.ndarray, side: int, viewer: np.ndarra
 
 def light_vertices(points: np.ndarray, normals: np.ndarray, side: int, viewer: np.ndarray,
                    lights: np.ndarray, material: np.ndarray, ambient: np.ndarray,
-                   specular: str, separate_specular: bool, with_terms: bool
+                   specular: str, separate_specular: bool, with_terms: bool, *,
+                   alpha: float = 1.0, scratch: Scratch | None = None
                    ) -> tuple[np.ndarray, np.ndarray | None]:
     """Clamped RGBA colours (V, 4) of one side (0 front, 1 back) lit at eye-space points with
-    unit normals, and the terms (V, 4, 3) when `with_terms`."""
+    unit normals, alpha `alpha`, and the terms (V, 4, 3) when `with_terms`. With `scratch` the
+    arrays are its buffers "lit<side>" and "terms<side>" (reused by the next call)."""
     n = len(points)
-    colors = np.empty((n, 4))
-    terms = np.empty((n if with_terms else 0, 4, 3))
+    colors = array_in(scratch, f"lit{side}", (n, 4))
+    terms = array_in(scratch, f"terms{side}", (n if with_terms else 0, 4, 3))
     if n:
         _light(points, normals, side, np.asarray(viewer, dtype=np.float64), lights, material,
                np.asarray(ambient, dtype=np.float64), specular == "phong", separate_specular,
-               min(n, 4 * numba.get_num_threads()), colors, terms)
+               float(alpha), min(n, 4 * numba.get_num_threads()), colors, terms)
     return colors, (terms if with_terms else None)
