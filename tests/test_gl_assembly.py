@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from shadelab.gl import constants as C
-from shadelab.gl.assembly import INDEXED_QUADS, LINES, POINTS, TRIANGLES, runs
+from shadelab.gl.assembly import LINES, POINTS, QUADS_13, TRIANGLES, pipeline_quads, runs
 
 
 def one(mode: int, count: int, first: int = 0):
@@ -36,9 +36,25 @@ def test_quads_split_from_the_first_vertex_and_flag_their_outline() -> None:
 
 
 def test_indexed_quads_split_along_the_other_diagonal() -> None:
-    quads = one(INDEXED_QUADS, 4)
+    quads = one(QUADS_13, 4)
     assert quads.items.tolist() == [[0, 1, 3], [1, 2, 3]]
     assert quads.edge_flags.tolist() == [[True, False, True], [True, True, False]]
+
+
+def test_quads_take_the_other_diagonal_where_mesa_clips_them_or_fills_no_polygons() -> None:
+    # Two back-to-back glBegin(GL_QUADS) (Mesa merges them), a triangle, then a separate quad.
+    prims = [C.GL_QUADS, 0, 4, C.GL_QUADS, 4, 4, C.GL_TRIANGLES, 8, 3, C.GL_QUADS, 11, 4]
+    inside = np.zeros(15, dtype=bool)
+    assert pipeline_quads(prims, inside, unfilled=False) == prims
+    second_out = inside.copy()
+    second_out[6] = True               # a vertex of the second quad outside: both quads move
+    assert pipeline_quads(prims, second_out, unfilled=False)[0::3] == \
+        [QUADS_13, QUADS_13, C.GL_TRIANGLES, C.GL_QUADS]
+    triangle_out = inside.copy()
+    triangle_out[9] = True             # only the triangle outside: no quad moves
+    assert pipeline_quads(prims, triangle_out, unfilled=False) == prims
+    assert pipeline_quads(prims, inside, unfilled=True)[0::3] == \
+        [QUADS_13, QUADS_13, C.GL_TRIANGLES, QUADS_13]
 
 
 def test_polygons_fan_from_and_are_flat_shaded_by_their_first_vertex() -> None:

@@ -63,6 +63,24 @@ def test_single_buffered_frames_come_from_glflush_not_from_reshape(frames) -> No
     assert calls == [("reshape", 32, 24), "display"] and len(frames) == 1
 
 
+def test_a_single_buffered_display_is_one_frame_whatever_it_flushes_on_the_way(frames) -> None:
+    window(glut.GLUT_SINGLE)
+
+    def display() -> None:
+        gl.glClearColor(0.0, 0.0, 1.0, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glFlush()
+        gl.glColor3f(1.0, 0.0, 0.0)
+        gl.glRectf(-1.0, -1.0, 0.0, 1.0)   # the left half, after the first glFlush
+        gl.glFinish()
+
+    glut.glutDisplayFunc(display)
+    glut.glutMainLoop()
+    assert len(frames) == 1
+    rgb = frames[0][1].rgb
+    assert np.allclose(rgb[:, :16], [1, 0, 0]) and np.allclose(rgb[:, 16:], [0, 0, 1])
+
+
 def test_timers_run_in_virtual_time_and_a_display_without_present_makes_a_frame(frames) -> None:
     window()
     fired = []

@@ -199,6 +199,21 @@ def test_depth_functions_and_mask():
     assert fb.depth[1, 1] == 1.0        # no depth test: no depth writes either, as OpenGL
 
 
+def test_a_constant_depth_equals_the_cleared_depth_at_every_pixel():
+    # Window z = 0.5 at all three corners, the buffer cleared to 0.5: GL_EQUAL passes wherever
+    # the triangle covers (z must not come out a rounding below 0.5 anywhere inside).
+    fb = Framebuffer(32, 32)
+    fb.clear((0, 0, 0, 0), 0.5)
+    corners = [(1.0, 1.0), (31.0, 3.0), (13.0, 30.0)]
+    draw_triangles(fb, RasterState(depth_func="equal"), window_clip(corners, 32, 32, z=0.0),
+                   WHITE, None, [[0, 1, 2]])
+    reference = Framebuffer(32, 32)
+    draw_triangles(reference, RasterState(depth_test=False), window_clip(corners, 32, 32), WHITE,
+                   None, [[0, 1, 2]])
+    assert (reference.color[..., 0] > 0).sum() > 300
+    assert np.array_equal(fb.color[..., 0] > 0, reference.color[..., 0] > 0)
+
+
 def test_depth_is_held_at_24_bit_levels():
     fb = Framebuffer(4, 4)
     z = 0.2718281828                     # 4560519.87 levels: stored as level 4560520
@@ -284,6 +299,22 @@ def test_lines_follow_the_diamond_exit_rule():
         {(x, y) for x in range(1, 4) for y in (4, 5, 6)}
 
 
+def test_wide_lines_cover_the_pixel_centres_within_half_the_width():
+    # Width W (rounded to an integer) covers the centres y + 1/2 in [v - W/2, v + W/2) of the
+    # line's height v, as llvmpipe: v = 5.25, W = 2 -> [4.25, 6.25): rows 4 and 5.
+    assert line_pixels((1.5, 5.25), (4.5, 5.25), line_width=2) == \
+        {(x, y) for x in range(1, 4) for y in (4, 5)}
+    # v = 5.75, W = 4 (from 3.5, rounded): [3.75, 7.75): rows 4 .. 7.
+    assert line_pixels((1.5, 5.75), (4.5, 5.75), line_width=3.5) == \
+        {(x, y) for x in range(1, 4) for y in range(4, 8)}
+    # At an exact centre v = 5.5 and W = 2: [4.5, 6.5) holds the centres of rows 4 and 5.
+    assert line_pixels((1.5, 5.5), (4.5, 5.5), line_width=2) == \
+        {(x, y) for x in range(1, 4) for y in (4, 5)}
+    # A y-major line at x = 3.25, W = 2: columns 2 and 3.
+    assert line_pixels((3.25, 1.5), (3.25, 4.5), line_width=2) == \
+        {(x, y) for x in (2, 3) for y in range(1, 4)}
+
+
 def test_lines_interpolate_colour_and_are_clipped():
     fb = Framebuffer(16, 16)
     clip = window_clip([(0.5, 8.5), (16.5, 8.5)], 16, 16)
@@ -310,6 +341,9 @@ def test_points_are_squares_of_the_point_size():
     assert points(5.3, 7.9, 1) == {(5, 7)}
     assert points(5.3, 7.9, 3) == {(x, y) for x in (4, 5, 6) for y in (6, 7, 8)}
     assert points(5.3, 7.9, 2) == {(x, y) for x in (4, 5) for y in (7, 8)}
+    # Sizes halfway between integers round down (as llvmpipe): 2.5 draws 2 x 2, 3.6 draws 4 x 4.
+    assert points(5.3, 7.9, 2.5) == points(5.3, 7.9, 2)
+    assert len(points(8.0, 8.0, 3.6)) == 16 and len(points(8.0, 8.0, 1.5)) == 1
     outside = window_clip([(5, 5)], 16, 16)
     outside[0, 2] = 2.0                                       # beyond the far plane
     fb = Framebuffer(16, 16)

@@ -27,7 +27,7 @@ HERE = Path(__file__).parent
 EXAMPLES = HERE.parent.parent / "examples" / "gl"
 PROGRAMS = sorted(p for p in (HERE / "gl_programs").glob("*.py") if not p.name.startswith("_"))
 PROGRAMS.append(EXAMPLES / "sphere.py")
-LINE_PROGRAMS = {"primitives", "flat_provoking", "quadric_styles", "glut_wires",
+LINE_PROGRAMS = {"primitives", "flat_provoking", "clipped_quads_wide_lines", "quadric_styles", "glut_wires",
                  "polygon_modes", "vertex_arrays", "display_lists", "teapot_scene",
                  "matrices_viewports", "sphere"}
 SIZE = re.compile(r"glutInitWindowSize\((\d+), (\d+)\)")

@@ -17,7 +17,7 @@ import numpy as np
 from ..raster.pipeline import index_bounds
 from . import constants as C
 from .api import DRAW, QUERY, command
-from .assembly import INDEXED_QUADS
+from .assembly import QUADS_13
 from .errors import GLArgumentError, invalid_enum, invalid_value
 from .immediate import PRIMITIVE_MODES
 from .lists import Block
@@ -203,7 +203,7 @@ def _indexed(ctx, mode: int, index: np.ndarray, sizes: list[int]):
     primitives of `sizes` elements: (mode, vertices, elements, sizes), or None."""
     if not len(index):
         return None
-    mode = INDEXED_QUADS if mode == C.GL_QUADS else mode
+    mode = QUADS_13 if mode == C.GL_QUADS else mode
     elements = np.empty(len(index), dtype=np.int64)
     low, high = index_bounds(index, elements)
     if high - low < 4 * len(index):

@@ -5,9 +5,12 @@ from their first vertex ((0, 1, 2), (0, 2, 3) and (2i, 2i+1, 2i+3), (2i, 2i+3, 2
 fan from vertex 0, which is where llvmpipe puts the diagonals. The provoking vertex (flat
 shading) is OpenGL's: the last vertex of each triangle, quad and strip element, the first of a
 GL_POLYGON, the second of a segment (the first for a line loop's closing segment). Edge flags
-mark the edges of the original polygons, which polygon mode GL_LINE draws. Quads drawn by
-glDrawElements are split along the other diagonal, (0, 1, 3), (1, 2, 3), as Mesa's index
-translation does: their mode is INDEXED_QUADS.
+mark the edges of the original polygons, which polygon mode GL_LINE draws.
+
+Mesa splits GL_QUADS along the other diagonal, (0, 1, 3), (1, 2, 3), when its draw module's
+pipeline handles them: quads drawn by glDrawElements (its index translation), and quads of a
+primitive that needs clipping or an unfilled polygon mode (`pipeline_quads`). Their mode is
+then QUADS_13.
 
 Primitives are decomposed per mode with NumPy, then put back in the order they were given, and
 consecutive primitives of one kind (points, lines, triangles) form one run, drawn in order.
@@ -22,8 +25,8 @@ import numpy as np
 from . import constants as C
 
 POINTS, LINES, TRIANGLES = "points", "lines", "triangles"
-INDEXED_QUADS = 0x107  # not a GL enum: GL_QUADS given by glDrawElements
-KIND = {INDEXED_QUADS: TRIANGLES, C.GL_POINTS: POINTS, C.GL_LINES: LINES, C.GL_LINE_STRIP: LINES, C.GL_LINE_LOOP: LINES,
+QUADS_13 = 0x107  # not a GL enum: GL_QUADS split along the diagonal from vertex 1 to vertex 3
+KIND = {QUADS_13: TRIANGLES, C.GL_POINTS: POINTS, C.GL_LINES: LINES, C.GL_LINE_STRIP: LINES, C.GL_LINE_LOOP: LINES,
         C.GL_TRIANGLES: TRIANGLES, C.GL_TRIANGLE_STRIP: TRIANGLES,
         C.GL_TRIANGLE_FAN: TRIANGLES, C.GL_QUADS: TRIANGLES, C.GL_QUAD_STRIP: TRIANGLES,
         C.GL_POLYGON: TRIANGLES}
@@ -59,6 +62,28 @@ def runs(prims: list[int], elements: np.ndarray) -> list[Run]:
             run.items, run.provoking = elements[run.items], elements[run.provoking]
             out.append(run)
     return out
+
+
+def pipeline_quads(prims: list[int], outside: np.ndarray, unfilled: bool) -> list[int]:
+    """The primitives (mode, first, count, ... flat) with GL_QUADS turned into QUADS_13 where
+    Mesa's draw pipeline would split them: all of them when a polygon mode is not GL_FILL, else
+    those of a merged primitive with an element outside the view volume (`outside`, per
+    element). Mesa merges back-to-back GL_QUADS primitives into one, and clips when any vertex
+    of it lies outside."""
+    table = np.array(prims, dtype=np.int64).reshape(-1, 3)
+    quads = table[:, 0] == C.GL_QUADS
+    if not quads.any():
+        return prims
+    if not unfilled:
+        ends = table[:, 1] + table[:, 2]
+        joined = quads & np.concatenate([[False], quads[:-1] & (ends[:-1] == table[1:, 1])])
+        group = np.cumsum(~joined)  # one number per merged primitive
+        outside_before = np.concatenate([[0], np.cumsum(outside)])
+        hits = outside_before[ends] - outside_before[table[:, 1]]
+        per_group = np.bincount(group, weights=hits * quads)
+        quads &= per_group[group] > 0
+    table[quads, 0] = QUADS_13
+    return table.reshape(-1).tolist()
 
 
 def _triangle_list(elements: np.ndarray, first: int, count: int) -> Run:
@@ -103,11 +128,11 @@ def _triangles(mode: int, first: np.ndarray, count: np.ndarray):
         corners = (f + 2 * j)[:, None] + np.array([0, 1, 3, 2])
     else:
         corners = (f + 4 * j)[:, None] + np.array([0, 1, 2, 3])
-    split = ([0, 1, 3], [1, 2, 3]) if mode == INDEXED_QUADS else ([0, 1, 2], [0, 2, 3])
+    split = ([0, 1, 3], [1, 2, 3]) if mode == QUADS_13 else ([0, 1, 2], [0, 2, 3])
     tris = np.empty((2 * len(j), 3), dtype=np.int64)
     tris[0::2] = corners[:, split[0]]
     tris[1::2] = corners[:, split[1]]
-    pattern = [[True, False, True], [True, True, False]] if mode == INDEXED_QUADS else \
+    pattern = [[True, False, True], [True, True, False]] if mode == QUADS_13 else \
         [[True, True, False], [False, True, True]]
     flags = np.tile(np.array(pattern), (len(j), 1))
     provoking = np.repeat(corners[:, 2] if mode == C.GL_QUAD_STRIP else corners[:, 3], 2)

@@ -11,7 +11,7 @@ import numpy as np
 
 from .. import raster
 from . import constants as C
-from .assembly import LINES, POINTS, TRIANGLES, Run, runs
+from .assembly import LINES, POINTS, TRIANGLES, Run, pipeline_quads, runs
 from .lighting_state import DIFFUSE
 from .raster_settings import raster_state
 from .stream import Geometry
@@ -36,7 +36,7 @@ def draw_geometry(ctx, geometry: Geometry) -> None:
     else:
         lit = Lit(np.clip(geometry.colors, 0.0, 1.0), None)
     fb = ctx.framebuffer
-    for run in runs(geometry.prims, geometry.elements):
+    for run in runs(_split_quads(ctx, geometry, clip), geometry.elements):
         if run.kind == TRIANGLES and phong:
             _phong_triangles(ctx, fb, state, clip, eye, normals, materials, geometry, run)
         elif run.kind == TRIANGLES:
@@ -47,6 +47,17 @@ def draw_geometry(ctx, geometry: Geometry) -> None:
                               provoking=run.provoking)
         elif run.kind == POINTS:
             raster.draw_points(fb, state, clip, lit.front, run.items[:, 0])
+
+
+def _split_quads(ctx, geometry: Geometry, clip: np.ndarray) -> list[int]:
+    """The batch's primitives with GL_QUADS split as Mesa would (assembly.pipeline_quads):
+    a vertex outside the view volume or an unfilled polygon mode moves the diagonal."""
+    prims = geometry.prims
+    if C.GL_QUADS not in prims[0::3]:
+        return prims
+    unfilled = any(mode != C.GL_FILL for mode in ctx.settings.polygon_mode)
+    outside = np.any(np.abs(clip[:, :3]) > clip[:, 3:], axis=1)
+    return pipeline_quads(prims, outside[geometry.elements], unfilled)
 
 
 def _phong_triangles(ctx, fb, state, clip: np.ndarray, eye: np.ndarray, normals: np.ndarray,

@@ -28,7 +28,11 @@ def display(state: GlutState, window: Window) -> None:
     state.current = window.number
     window.context.make_current()
     before = state.presented
-    callback()
+    window.in_display = True
+    try:
+        callback()
+    finally:
+        window.in_display = False
     if state.presented == before:
         present(window)
     state.clock_ms += FRAME_MS

@@ -3,7 +3,8 @@
 A window is a shadelab.gl.Context of the requested size. glutSwapBuffers (and, for a window
 without GLUT_DOUBLE, glFlush / glFinish) presents a frame, except inside the reshape callback
 (GLUT redisplays after it anyway): the frame sink set by `configure` receives it (`shadelab gl`
-saves it). glutMainLoop runs the offscreen event loop
+saves it). A single-buffered window's frame is what its display callback leaves on the screen,
+so glFlush / glFinish inside that callback present once, when it returns, everything it drew. glutMainLoop runs the offscreen event loop
 (shadelab.gl.glut_loop) until the configured number of frames is presented, then returns, or
 the Tk window (shadelab.gl.tk_window) when configured so.
 """
@@ -42,6 +43,7 @@ class Window:
     callbacks: dict[str, Callable] = field(default_factory=dict)
     redisplay: bool = True
     shown: bool = False
+    in_display: bool = False
 
 
 @dataclass
@@ -112,7 +114,7 @@ def present(window: Window) -> None:
 
 def _presenter(window: Window) -> Callable[[str], None]:
     def on_present(kind: str) -> None:
-        if kind == "swap" or not window.double:
+        if kind == "swap" or not (window.double or window.in_display):
             present(window)
     return on_present
 

@@ -5,8 +5,10 @@ when the segment, shifted by (-eps, -eps^2), meets the diamond |x - xf| + |y - y
 f's centre, except when its shifted end b lies inside that diamond. In every column (x-major
 segments) or row (y-major) there is one candidate diamond, the one the line crosses on the
 centre line; the shift decides exact ties, evaluated symbolically on the fixed-point grid.
-Wider lines repeat each fragment `round(width)` times along the minor axis. Colours and other
-attributes are interpolated perspective-correctly along the segment, depth linearly.
+A wider line (its width rounded to the nearest integer W >= 2) covers, in each column (row) the
+rule picks, the W pixels whose centres lie in [v - W/2, v + W/2) about the segment's minor
+coordinate v there, as llvmpipe's parallelogram does. Colours and other attributes are
+interpolated perspective-correctly along the segment, depth linearly.
 """
 
 from __future__ import annotations
@@ -61,7 +63,6 @@ def _rasterize(s: int, x0: int, y0: int, x1: int, y1: int, segments: np.ndarray,
     first, last = max(first - 1, lo), min(last + 1, hi)
     den = du * SUBPIXEL
     length2 = float(dx) * dx + float(dy) * dy
-    spread = (width - 1) // 2
     func, write_depth, simple = cfg[F.F_DEPTH_FUNC], cfg[F.F_DEPTH_MASK] == 1, plain(cfg)
     for i in range(first, last + 1):
         uc = i * SUBPIXEL + HALF
@@ -75,12 +76,14 @@ def _rasterize(s: int, x0: int, y0: int, x1: int, y1: int, segments: np.ndarray,
         if not (crosses or in_diamond(ax - cx, ay - cy)) or in_diamond(bx - cx, by - cy):
             continue
         t = min(max(((cx - ax) * float(dx) + (cy - ay) * float(dy)) / length2, 0.0), 1.0)
-        zq = quantize_depth((1.0 - t) * z[a] + t * z[b] + z_offset[s])
+        zq = quantize_depth(z[a] + t * (z[b] - z[a]) + z_offset[s])
         w0, w1 = (1.0 - t) * q[a], t * q[b]
         norm = 1.0 / (w0 + w1)
         w0, w1 = w0 * norm, w1 * norm
+        # the lowest pixel with centre >= v - W/2: ceil(num / den - W/2 - 1/2), exactly
+        low = j if width == 1 else -(((width + 1) * den - 2 * num) // (2 * den))
         for k in range(width):
-            m = j - spread + k
+            m = low + k
             if m < minor_lo or m > minor_hi:
                 continue
             px, py = (i, m) if x_major else (m, i)

@@ -65,7 +65,7 @@ def raster_points(fb: Framebuffer, state: RasterState, vertices: Vertices, point
     z_offset = z_offset[inside]
     if bounds[2] < bounds[0] or bounds[3] < bounds[1] or not len(points):
         return
-    size = max(1, int(np.floor(state.point_size + 0.5)))
+    size = max(1, int(np.ceil(state.point_size - 0.5)))  # halves round down, as in llvmpipe
     x0 = (vertices.fx[points] + HALF - size * HALF) // SUBPIXEL
     y0 = (vertices.fy[points] + HALF - size * HALF) // SUBPIXEL
     box = clamped_boxes(x0, y0, x0 + size - 1, y0 + size - 1, bounds)

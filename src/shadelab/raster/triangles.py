@@ -5,8 +5,10 @@ A centre exactly on an edge belongs to the triangle when the edge is a left edge
 (window y up), which is llvmpipe's rule on an OSMesa buffer: it is the top-left rule applied in
 framebuffer row order (row 0 = window y = 0 first). Every pixel centre of a shared edge thus goes
 to exactly one of the two triangles. Barycentric weights are the edge functions over the area
-(the same integers), depth is interpolated linearly in window space and tested before anything
-else; the other attributes are interpolated perspective-correctly (weights lambda_i / w_i).
+(the same integers). Depth is interpolated linearly in window space, from the first vertex so
+that a constant depth stays exactly constant (as llvmpipe's plane equation), and tested before
+anything else; the other attributes are interpolated perspective-correctly (weights
+lambda_i / w_i).
 """
 
 from __future__ import annotations
@@ -80,7 +82,7 @@ def _rasterize(p: int, x0: int, y0: int, x1: int, y1: int, tris: np.ndarray, fac
     bias1 = 0 if d1y < 0 or (d1y == 0 and d1x > 0) else -1
     bias2 = 0 if d2y < 0 or (d2y == 0 and d2x > 0) else -1
     inv = 1.0 / area
-    za, zb, zc = z[a], z[b], z[c]
+    za, dzb, dzc = z[a], z[b] - z[a], z[c] - z[a]
     qa, qb, qc = q[a], q[b], q[c]
     shift = z_offset[p] if z_offset.shape[0] > 0 else 0.0
     back = facing[p]
@@ -92,7 +94,7 @@ def _rasterize(p: int, x0: int, y0: int, x1: int, y1: int, tris: np.ndarray, fac
         for x in range(x0, x1 + 1):
             if (e0 + bias0) | (e1 + bias1) | (e2 + bias2) >= 0:
                 l0, l1, l2 = e0 * inv, e1 * inv, e2 * inv
-                zq = quantize_depth(l0 * za + l1 * zb + l2 * zc + shift)
+                zq = quantize_depth(za + l1 * dzb + l2 * dzc + shift)
                 if depth_passes(func, zq, depth[y, x]):
                     if write_depth:
                         depth[y, x] = zq
