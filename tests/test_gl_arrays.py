@@ -84,7 +84,7 @@ def test_disabled_arrays_use_the_current_normal_and_colour(ctx) -> None:
 def test_integer_normals_and_colours_are_normalized(ctx) -> None:
     pointer = gl.arrays.Pointer(3, gl.GL_SHORT, 0, np.array([32767, -32768, 0], np.int16))
     values = gl.arrays._normalized(pointer.read(0, 1, "normal"), gl.GL_SHORT)
-    assert np.allclose(values, [[1.0, -1.0, 1 / 65535]])
+    assert np.allclose(values, [[1.0, -1.0, 0.0]])  # max(c / 32767, -1): 0 stays 0, as Mesa
     ubyte = gl.arrays._normalized(np.array([[255.0, 0.0, 51.0]]), gl.GL_UNSIGNED_BYTE)
     assert np.allclose(ubyte, [[1.0, 0.0, 0.2]])
 

@@ -41,19 +41,19 @@ def test_indexed_quads_split_along_the_other_diagonal() -> None:
     assert quads.edge_flags.tolist() == [[True, False, True], [True, True, False]]
 
 
-def test_quads_take_the_other_diagonal_where_mesa_clips_them_or_fills_no_polygons() -> None:
+def test_quads_take_the_other_diagonal_where_mesa_clips_them_or_shades_them_flat() -> None:
     # Two back-to-back glBegin(GL_QUADS) (Mesa merges them), a triangle, then a separate quad.
     prims = [C.GL_QUADS, 0, 4, C.GL_QUADS, 4, 4, C.GL_TRIANGLES, 8, 3, C.GL_QUADS, 11, 4]
     inside = np.zeros(15, dtype=bool)
-    assert pipeline_quads(prims, inside, unfilled=False) == prims
+    assert pipeline_quads(prims, inside, every=False) == prims
     second_out = inside.copy()
     second_out[6] = True               # a vertex of the second quad outside: both quads move
-    assert pipeline_quads(prims, second_out, unfilled=False)[0::3] == \
+    assert pipeline_quads(prims, second_out, every=False)[0::3] == \
         [QUADS_13, QUADS_13, C.GL_TRIANGLES, C.GL_QUADS]
     triangle_out = inside.copy()
     triangle_out[9] = True             # only the triangle outside: no quad moves
-    assert pipeline_quads(prims, triangle_out, unfilled=False) == prims
-    assert pipeline_quads(prims, inside, unfilled=True)[0::3] == \
+    assert pipeline_quads(prims, triangle_out, every=False) == prims
+    assert pipeline_quads(prims, inside, every=True)[0::3] == \
         [QUADS_13, QUADS_13, C.GL_TRIANGLES, QUADS_13]
 
 

@@ -122,6 +122,26 @@ def test_no_specular_when_light_is_behind_the_surface():
     assert np.allclose(r.specular, 0.0)
 
 
+def test_shininess_zero_gives_the_full_specular_wherever_the_light_reaches():
+    # max(n.h, 0)^0 = 1 (GL 2.1 section 2.14.1, as Mesa): with the light at 80 degrees and the
+    # viewer at -120 degrees from the normal (behind the surface), n.h < 0, yet n.l > 0 and the
+    # term is the full specular product.
+    a, b = math.radians(80), math.radians(-120)
+    light = DirectionalLight(direction=(-math.sin(a), 0, -math.cos(a)), diffuse=(0, 0, 0))
+    view = np.array([math.sin(b), 0.0, math.cos(b), 0.0])
+    r = shade([light], mat(specular=(0.5, 0.25, 1.0), shininess=0.0), viewer=view)
+    assert np.allclose(r.specular, [[0.5, 0.25, 1.0]])
+    r = shade([light], mat(specular=(0.5, 0.25, 1.0), shininess=1.0), viewer=view)
+    assert np.allclose(r.specular, 0.0)
+
+
+def test_a_local_viewer_at_the_point_sees_no_highlight():
+    light = DirectionalLight(direction=(0, 0, -1), diffuse=(1, 1, 1))
+    r = shade([light], mat(specular=(1, 1, 1), diffuse=(0.5, 0.5, 0.5), shininess=0.0),
+              viewer=np.array([0.0, 0.0, 0.0, 1.0]))
+    assert np.allclose(r.specular, 0.0) and np.allclose(r.diffuse, 0.5)
+
+
 def test_two_sided_uses_back_material_and_flipped_normal():
     back = Material(ambient=(0, 0, 0), diffuse=(0.0, 1.0, 0.0), specular=(0, 0, 0))
     front = Material(ambient=(0, 0, 0), diffuse=(1.0, 0.0, 0.0), specular=(0, 0, 0), back=back)

@@ -71,10 +71,12 @@ def shade_terms(px: float, py: float, pz: float, nx: float, ny: float, nz: float
         terms[1, c] = 0.0
         terms[2, c] = 0.0
         terms[3, c] = 0.0
+    sees = True  # a local viewer at the point itself has no direction: no highlight
     if viewer[3] != 0.0:
         vx, vy, vz = viewer[0] - px, viewer[1] - py, viewer[2] - pz
         vl = math.sqrt(vx * vx + vy * vy + vz * vz)
-        if vl > 0.0:
+        sees = vl > 0.0
+        if sees:
             vx, vy, vz = vx / vl, vy / vl, vz / vl
     else:
         vx, vy, vz = viewer[0], viewer[1], viewer[2]
@@ -127,8 +129,8 @@ def shade_terms(px: float, py: float, pz: float, nx: float, ny: float, nz: float
             hx, hy, hz = lx + vx, ly + vy, lz + vz
             hl = math.sqrt(hx * hx + hy * hy + hz * hz)
             cosine = (nx * hx + ny * hy + nz * hz) / hl if hl > 0.0 else 0.0
-        if cosine > 0.0:
-            power = cosine ** shininess
+        if sees and (cosine > 0.0 or shininess == 0.0):  # max(n.h, 0)^0 = 1, as in GL
+            power = max(cosine, 0.0) ** shininess
             for c in range(3):
                 terms[3, c] += lit * power * m[M_SPECULAR + c] * light[L_SPECULAR + c]
 

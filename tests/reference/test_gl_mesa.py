@@ -495,3 +495,50 @@ def test_read_pixels_match_mesa_in_every_format_and_type() -> None:
             tolerance = 1 if mine.dtype.itemsize == 1 else 0x01010101 if mine.dtype.kind in "iu" \
                 and mine.dtype.itemsize == 4 else 257 if mine.dtype.kind in "iu" else 1.5 / 255
             assert np.abs(mine.astype(np.float64) - value.astype(np.float64)).max() <= tolerance, key
+
+
+def _integer_forms(GL) -> dict:
+    """The current colour and normal after each integer call form and PyOpenGL short name."""
+    out = {}
+    calls = [("glColor3b", (127, 0, -128)), ("glColor4s", (-32768, 1, 32767, 100)),
+             ("glColor3i", (2 ** 31 - 1, 0, -(2 ** 31))), ("glColor4us", (65535, 0, 32768, 1)),
+             ("glColor3ui", (2 ** 32 - 1, 0, 2 ** 31)), ("glColor3bv", ((1, -1, 64),)),
+             ("glColor4uiv", ((0, 1, 2 ** 32 - 1, 7),)), ("glColor", (0.25, 0.5, 0.75)),
+             ("glColor", ((0.1, 0.2, 0.3, 0.4),)), ("glNormal3b", (127, 0, -128)),
+             ("glNormal3s", (-32768, 1, 32767)), ("glNormal3iv", ((5, -5, 2 ** 30),)),
+             ("glNormal", (0.5, -0.25, 2.0))]
+    for name, args in calls:
+        getattr(GL, name)(*args)
+        out[name, args] = (GL.glGetFloatv(GL.GL_CURRENT_COLOR),
+                           GL.glGetFloatv(GL.GL_CURRENT_NORMAL))
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glTranslate(1.0, 2.0, 3.0)
+    GL.glRotate(30.0, 0.0, 0.0, 1.0)
+    GL.glScale(2.0, 1.0, 0.5)
+    out["matrix"] = GL.glGetFloat(GL.GL_MODELVIEW_MATRIX)
+    GL.glLight(GL.GL_LIGHT1, GL.GL_DIFFUSE, (0.5, 0.25, 1.0, 1.0))
+    out["light"] = GL.glGetLightfv(GL.GL_LIGHT1, GL.GL_DIFFUSE)
+    GL.glMaterial(GL.GL_FRONT, GL.GL_SHININESS, 12.0)
+    GL.glMaterial(GL.GL_BACK, GL.GL_AMBIENT, (0.1, 0.2, 0.3, 1.0))
+    out["material"] = (GL.glGetMaterialfv(GL.GL_FRONT, GL.GL_SHININESS),
+                       GL.glGetMaterialfv(GL.GL_BACK, GL.GL_AMBIENT))
+    out["integer"] = GL.glGetInteger(GL.GL_MATRIX_MODE)
+    return out
+
+
+def test_integer_call_forms_and_short_names_match_mesa() -> None:
+    from OpenGL import GL
+
+    from shadelab import gl
+
+    mesa: dict = {}
+    mesa_render(8, 8, lambda: mesa.update(_integer_forms(GL)))
+    ctx = gl.Context(8, 8)
+    ours = _integer_forms(gl)
+    ctx.release()
+    flat = lambda x: np.concatenate([np.ravel(np.asarray(part, dtype=float))  # noqa: E731
+                                     for part in (x if isinstance(x, tuple) else (x,))])
+    for key, value in mesa.items():
+        assert np.allclose(flat(ours[key]), flat(value), atol=1e-6), \
+            f"{key}: {ours[key]!r} != Mesa {value!r}"

@@ -2,10 +2,11 @@
 
 A pointer is converted to its declared GL type as PyOpenGL converts it (an array already of that
 type is kept by reference, so later changes to it are seen at draw time, as in C) and read with
-the given byte stride. Integer normals and colours are normalized as OpenGL 1.x specifies
-(unsigned c / (2^b - 1), signed (2c + 1) / (2^b - 1)). glDrawElements adds each referenced
-vertex once (the range of indices used, or just the indices used when that range is sparse)
-and the indices as elements, so shared vertices are transformed and lit once.
+the given byte stride. Integer normals and colours are normalized as Mesa fetches them
+(unsigned c / (2^b - 1), signed max(c / (2^(b-1) - 1), -1), so that 0 stays 0).
+glDrawElements adds each referenced vertex once (the range of indices used, or just the indices
+used when that range is sparse) and the indices as elements, so shared vertices are transformed
+and lit once.
 """
 
 from __future__ import annotations
@@ -60,13 +61,15 @@ class Pointer:
 
 
 def _normalized(values: np.ndarray, gl_type: int) -> np.ndarray:
-    """Integer components mapped to [0, 1] (unsigned) or [-1, 1] (signed), floating-point
-    ones copied as float64: a new array either way."""
+    """Integer components mapped to [0, 1] (unsigned, c / (2^b - 1)) or [-1, 1] (signed,
+    max(c / (2^(b-1) - 1), -1), which is how Mesa fetches signed arrays), floating-point ones
+    copied as float64: a new array either way."""
     dtype = np.dtype(GL_TYPES[gl_type])
     if dtype.kind == "f":
         return values.astype(np.float64)
-    top = float(2 ** (8 * dtype.itemsize) - 1)
-    return values / top if dtype.kind == "u" else (2.0 * values + 1.0) / top
+    if dtype.kind == "u":
+        return values / float(2 ** (8 * dtype.itemsize) - 1)
+    return np.maximum(values / float(2 ** (8 * dtype.itemsize - 1) - 1), -1.0)
 
 
 def _pointer(ctx, which: int, size: int, gl_type: int, stride: int, pointer, sizes: tuple,
@@ -125,14 +128,15 @@ def _typed(setter, gl_type: int, name: str, sized: bool = True):
     return pointer
 
 
-glVertexPointerf = _typed(glVertexPointer, C.GL_FLOAT, "glVertexPointerf")
-glVertexPointerd = _typed(glVertexPointer, C.GL_DOUBLE, "glVertexPointerd")
-glVertexPointeri = _typed(glVertexPointer, C.GL_INT, "glVertexPointeri")
-glNormalPointerf = _typed(glNormalPointer, C.GL_FLOAT, "glNormalPointerf", sized=False)
-glNormalPointerd = _typed(glNormalPointer, C.GL_DOUBLE, "glNormalPointerd", sized=False)
-glColorPointerf = _typed(glColorPointer, C.GL_FLOAT, "glColorPointerf")
-glColorPointerd = _typed(glColorPointer, C.GL_DOUBLE, "glColorPointerd")
-glColorPointerub = _typed(glColorPointer, C.GL_UNSIGNED_BYTE, "glColorPointerub")
+SUFFIXES = {C.GL_BYTE: "b", C.GL_UNSIGNED_BYTE: "ub", C.GL_SHORT: "s", C.GL_UNSIGNED_SHORT: "us",
+            C.GL_INT: "i", C.GL_UNSIGNED_INT: "ui", C.GL_FLOAT: "f", C.GL_DOUBLE: "d"}
+globals().update({
+    f"{setter.__name__}{SUFFIXES[gl_type]}": _typed(setter, gl_type,
+                                                   f"{setter.__name__}{SUFFIXES[gl_type]}",
+                                                   sized=setter is not glNormalPointer)
+    for setter, types in ((glVertexPointer, VERTEX_TYPES), (glNormalPointer, NORMAL_TYPES),
+                          (glColorPointer, COLOR_TYPES))
+    for gl_type in types})
 
 
 @dataclass

@@ -7,10 +7,10 @@ shading) is OpenGL's: the last vertex of each triangle, quad and strip element, 
 GL_POLYGON, the second of a segment (the first for a line loop's closing segment). Edge flags
 mark the edges of the original polygons, which polygon mode GL_LINE draws.
 
-Mesa splits GL_QUADS along the other diagonal, (0, 1, 3), (1, 2, 3), when its draw module's
-pipeline handles them: quads drawn by glDrawElements (its index translation), and quads of a
-primitive that needs clipping or an unfilled polygon mode (`pipeline_quads`). Their mode is
-then QUADS_13.
+Mesa splits GL_QUADS along the other diagonal, (0, 1, 3), (1, 2, 3): quads drawn by
+glDrawElements (its index translation), every quad under GL_FLAT when the colours vary (each
+triangle then ends at the quad's provoking vertex) or under an unfilled polygon mode, and the quads of a primitive that needs
+clipping (`pipeline_quads`). Their mode is then QUADS_13.
 
 Primitives are decomposed per mode with NumPy, then put back in the order they were given, and
 consecutive primitives of one kind (points, lines, triangles) form one run, drawn in order.
@@ -64,17 +64,18 @@ def runs(prims: list[int], elements: np.ndarray) -> list[Run]:
     return out
 
 
-def pipeline_quads(prims: list[int], outside: np.ndarray, unfilled: bool) -> list[int]:
+def pipeline_quads(prims: list[int], outside: np.ndarray, every: bool) -> list[int]:
     """The primitives (mode, first, count, ... flat) with GL_QUADS turned into QUADS_13 where
-    Mesa's draw pipeline would split them: all of them when a polygon mode is not GL_FILL, else
-    those of a merged primitive with an element outside the view volume (`outside`, per
-    element). Mesa merges back-to-back GL_QUADS primitives into one, and clips when any vertex
-    of it lies outside."""
+    Mesa splits them so: all of them with `every` (flat shading of varying colours, where each
+    triangle must end at the quad's provoking vertex, or a polygon mode other than GL_FILL,
+    which runs Mesa's draw pipeline), else those of a merged primitive with an element outside the view volume
+    (`outside`, per element): Mesa merges back-to-back GL_QUADS primitives into one and sends
+    it through the clipping pipeline when any of its vertices lies outside."""
     table = np.array(prims, dtype=np.int64).reshape(-1, 3)
     quads = table[:, 0] == C.GL_QUADS
     if not quads.any():
         return prims
-    if not unfilled:
+    if not every:
         ends = table[:, 1] + table[:, 2]
         joined = quads & np.concatenate([[False], quads[:-1] & (ends[:-1] == table[1:, 1])])
         group = np.cumsum(~joined)  # one number per merged primitive

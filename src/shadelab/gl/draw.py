@@ -51,13 +51,16 @@ def draw_geometry(ctx, geometry: Geometry) -> None:
 
 def _split_quads(ctx, geometry: Geometry, clip: np.ndarray) -> list[int]:
     """The batch's primitives with GL_QUADS split as Mesa would (assembly.pipeline_quads):
-    a vertex outside the view volume or an unfilled polygon mode moves the diagonal."""
+    flat shading of colours that vary (lit, or not all the same), an unfilled polygon mode or
+    a vertex outside the view volume moves the diagonal."""
     prims = geometry.prims
     if C.GL_QUADS not in prims[0::3]:
         return prims
-    unfilled = any(mode != C.GL_FILL for mode in ctx.settings.polygon_mode)
+    flat = ctx.settings.shade_model == C.GL_FLAT
+    varying = ctx.caps[C.GL_LIGHTING] or bool(np.ptp(geometry.colors, axis=0).any())
+    every = (flat and varying) or any(mode != C.GL_FILL for mode in ctx.settings.polygon_mode)
     outside = np.any(np.abs(clip[:, :3]) > clip[:, 3:], axis=1)
-    return pipeline_quads(prims, outside[geometry.elements], unfilled)
+    return pipeline_quads(prims, outside[geometry.elements], every)
 
 
 def _phong_triangles(ctx, fb, state, clip: np.ndarray, eye: np.ndarray, normals: np.ndarray,

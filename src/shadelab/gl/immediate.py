@@ -160,6 +160,58 @@ def glColor4ubv(v) -> None:
     glColor4ub(*_values(v, 4, "glColor4ubv"))
 
 
+INTEGER_FORMS = {"b": (8, True), "s": (16, True), "i": (32, True), "us": (16, False),
+                 "ui": (32, False)}
+
+
+def _integer_form(target, name: str, width: int, bits: int, signed: bool, vector: bool):
+    """`name` (glColor3b, glNormal3sv, ...): integer components mapped to floats as OpenGL 1.x
+    does for these calls (unsigned c / (2^n - 1), signed (2c + 1) / (2^n - 1)), then `target`."""
+    top = float(2 ** bits - 1)
+
+    def call(*args) -> None:
+        values = _values(args[0], width, name) if vector else args
+        target(*((2.0 * v + 1.0) / top if signed else v / top for v in values))
+
+    call.__name__ = call.__qualname__ = name
+    call.__doc__ = (f"The current {'normal' if target is glNormal3f else 'colour'} from "
+                    f"{width} {'signed' if signed else 'unsigned'} {bits}-bit integers"
+                    f"{' (a sequence)' if vector else ''}.")
+    return call
+
+
+def _integer_forms() -> dict:
+    forms = {}
+    for suffix, (bits, signed) in INTEGER_FORMS.items():
+        for vector in (False, True):
+            v = "v" if vector else ""
+            for target, base, width in ((glColor3f, "glColor3", 3), (glColor4f, "glColor4", 4),
+                                        (glNormal3f, "glNormal3", 3)):
+                if signed or target is not glNormal3f:
+                    name = f"{base}{suffix}{v}"
+                    forms[name] = _integer_form(target, name, width, bits, signed, vector)
+    return forms
+
+
+globals().update(_integer_forms())
+
+
+def glVertex(*args) -> None:
+    """PyOpenGL's glVertex: glVertex2d, 3d or 4d by the number of values (or one sequence)."""
+    values = tuple(args[0]) if len(args) == 1 else args
+    if len(values) not in (2, 3, 4):
+        raise GLArgumentError(f"glVertex takes 2, 3 or 4 values, not {len(values)}")
+    (glVertex2f, glVertex3f, glVertex4f)[len(values) - 2](*values)
+
+
+def glColor(*args) -> None:
+    """PyOpenGL's glColor: glColor3d or 4d by the number of values (or one sequence)."""
+    values = tuple(args[0]) if len(args) == 1 else args
+    if len(values) not in (3, 4):
+        raise GLArgumentError(f"glColor takes 3 or 4 values, not {len(values)}")
+    (glColor3f if len(values) == 3 else glColor4f)(*values)
+
+
 def begin_primitive(ctx, mode: int, first: int) -> None:
     """glBegin with the primitive's first element given (display lists replay with it)."""
     if ctx.in_begin:
@@ -221,7 +273,7 @@ glVertex4d = glVertex4i = glVertex4s = glVertex4f
 glVertex2dv = glVertex2iv = glVertex2sv = glVertex2fv
 glVertex3dv = glVertex3iv = glVertex3sv = glVertex3fv
 glVertex4dv = glVertex4iv = glVertex4sv = glVertex4fv
-glNormal3d = glNormal3f
+glNormal3d = glNormal = glNormal3f
 glNormal3dv = glNormal3fv
 glColor3d = glColor3f
 glColor4d = glColor4f

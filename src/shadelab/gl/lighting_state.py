@@ -13,7 +13,7 @@ import numpy as np
 
 from .. import lighting as L
 from . import constants as C
-from .api import ANYWHERE, QUERY, STATE, command
+from .api import ANYWHERE, QUERY, STATE, alias, command
 from .convert import floats, int_colors, to_int32
 from .errors import invalid_enum, invalid_value
 
@@ -121,6 +121,9 @@ def glLightfv(ctx, light: int, pname: int, params) -> None:
     _set_light(ctx, light, pname, floats(params, "glLightfv params", 4))
 
 
+glLight = alias(glLightfv, "glLight")  # PyOpenGL's short name
+
+
 @command(STATE)
 def glLightf(ctx, light: int, pname: int, param: float) -> None:
     """Set a scalar light parameter."""
@@ -223,6 +226,11 @@ def glMaterialfv(ctx, face: int, pname: int, params) -> None:
 def glMaterialf(ctx, face: int, pname: int, param: float) -> None:
     """Set the shininess (0 to 128)."""
     _set_material(ctx, face, pname, floats(param, "glMaterialf param", 4))
+
+
+def glMaterial(face: int, pname: int, *args) -> None:
+    """PyOpenGL's glMaterial: glMaterialfv with one value or sequence, else glMaterialf."""
+    (glMaterialfv if len(args) == 1 else glMaterialf)(face, pname, *args)
 
 
 @command(ANYWHERE)

@@ -145,3 +145,6 @@ glMultMatrixd = alias(glMultMatrixf, "glMultMatrixd")
 glTranslated = alias(glTranslatef, "glTranslated")
 glRotated = alias(glRotatef, "glRotated")
 glScaled = alias(glScalef, "glScaled")
+glTranslate = alias(glTranslatef, "glTranslate")  # PyOpenGL's short names
+glRotate = alias(glRotatef, "glRotate")
+glScale = alias(glScalef, "glScale")

@@ -16,7 +16,7 @@ import numpy as np
 
 from .. import __version__
 from . import constants as C
-from .api import QUERY, command
+from .api import QUERY, alias, command
 from .arrays import Pointer
 from .convert import to_int32
 from .errors import invalid_enum
@@ -174,6 +174,12 @@ def glGetBooleanv(ctx, pname: int):
 def _scalar(values: np.ndarray):
     """One value as a NumPy scalar (as PyOpenGL returns it), several as the array."""
     return values[()] if values.ndim == 0 else values
+
+
+glGetFloat = alias(glGetFloatv, "glGetFloat")  # PyOpenGL's short names
+glGetDouble = alias(glGetDoublev, "glGetDouble")
+glGetInteger = alias(glGetIntegerv, "glGetInteger")
+glGetBoolean = alias(glGetBooleanv, "glGetBoolean")
 
 
 @command(QUERY, listable=False)
