@@ -542,3 +542,57 @@ def test_integer_call_forms_and_short_names_match_mesa() -> None:
     for key, value in mesa.items():
         assert np.allclose(flat(ours[key]), flat(value), atol=1e-6), \
             f"{key}: {ours[key]!r} != Mesa {value!r}"
+
+
+def _teapot_primitives(GL, glut, wire: bool, size: int) -> np.ndarray:
+    """The window coordinates (P, 3 or 2, 3) of what glut*Teapot(1) draws, in drawing order,
+    from GL_FEEDBACK mode (through PyOpenGL's raw calls: its glRenderMode wrapper is broken)."""
+    from OpenGL.raw.GL.VERSION.GL_1_0 import glFeedbackBuffer, glRenderMode
+
+    GL.glViewport(0, 0, size, size)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glOrtho(-2, 2, -2, 2, -2, 2)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    buffer = (ctypes.c_float * 200_000)()
+    glFeedbackBuffer(len(buffer), GL.GL_3D, buffer)
+    glRenderMode(GL.GL_FEEDBACK)
+    (glut.glutWireTeapot if wire else glut.glutSolidTeapot)(1.0)
+    values = np.ctypeslib.as_array(buffer)[:glRenderMode(GL.GL_RENDER)].astype(np.float64)
+    width = 2 if wire else 3  # records: line token + 2 vertices, or polygon token, 3, 3 vertices
+    records = values.reshape(-1, (1 if wire else 2) + 3 * width)
+    kinds = {GL.GL_LINE_TOKEN, GL.GL_LINE_RESET_TOKEN} if wire else {GL.GL_POLYGON_TOKEN}
+    assert set(records[:, 0].astype(int)) <= kinds
+    return records[:, -3 * width:].reshape(-1, width, 3)
+
+
+@pytest.mark.parametrize("wire", [False, True], ids=["solid", "wire"])
+def test_glut_teapot_draws_freeglut_primitives_in_freeglut_order(wire: bool) -> None:
+    """Same vertices in the same order as freeglut's: what decides the pixels where depth ties
+    or the depth test is off (the lid's top row differs by 0.0004 * size in freeglut's data)."""
+    from OpenGL import GL
+
+    from shadelab.gl import glut_shapes
+
+    glut = _freeglut()
+    size = 512
+    mesa: list = []
+    mesa_render(size, size, lambda: mesa.append(_teapot_primitives(GL, glut, wire, size)))
+    grid = 10 if wire else 8
+    vertices, _ = glut_shapes.teapot_geometry(1.0, grid)
+    cells = (np.arange(32)[:, None, None] * grid * grid
+             + np.arange(grid * grid).reshape(grid, grid))
+    if wire:
+        strips = np.vstack([cells.transpose(0, 2, 1).reshape(-1, grid), cells.reshape(-1, grid)])
+        items = np.stack([strips[:, :-1], strips[:, 1:]], axis=2).reshape(-1, 2)
+    else:
+        row1 = cells[:, :-1, :-1].reshape(-1)
+        row2 = row1 + grid
+        items = np.stack([row1, row2, row2 + 1, row1, row2 + 1, row1 + 1], axis=1).reshape(-1, 3)
+    v = vertices.astype(np.float64)
+    window = np.column_stack([(v[:, 0] / 2 + 1) * size / 2, (v[:, 1] / 2 + 1) * size / 2,
+                              (1 - v[:, 2] / 2) / 2])
+    ours = window[items]
+    assert ours.shape == mesa[0].shape
+    assert np.abs(ours - mesa[0]).max() < 0.06  # pixels (depth: a fraction of the range)

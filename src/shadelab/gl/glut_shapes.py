@@ -267,10 +267,29 @@ def _polyhedron(name: str, wire: bool, size: float = 1.0) -> None:
         _draw(vertices, normals, [(C.GL_TRIANGLES, triangles)])
 
 
+# freeglut 3 draws the rim, the upper and lower body, the lid's top and rest and the bottom as
+# one input patch followed by its rotations by 90, 180 and 270 degrees about y: in Newell's
+# numbering (shadelab.scene.teapot) these patches; then each handle and spout input patch
+# followed by its mirror image in z with the rows reversed (FREEGLUT_MIRRORED). Checked against
+# freeglut's own triangles through Mesa's feedback mode (tests/reference/test_gl_mesa.py).
+FREEGLUT_ROTATED = (0, 3, 2, 1, 4, 7, 6, 5, 8, 11, 10, 9, 20, 23, 22, 21, 24, 27, 26, 25,
+                    31, 28, 29, 30)
+FREEGLUT_MIRRORED = (12, 14, 16, 18)
+
+
+def _freeglut_order(values: np.ndarray) -> np.ndarray:
+    """Per-patch grids (32, n, n, 3) in Newell's order, rearranged as freeglut draws them."""
+    mirrored = values[list(FREEGLUT_MIRRORED)]
+    flipped = mirrored[:, ::-1] * np.array([1.0, 1.0, -1.0])
+    pairs = np.stack([mirrored, flipped], axis=1).reshape(-1, *values.shape[1:])
+    return np.concatenate([values[list(FREEGLUT_ROTATED)], pairs])
+
+
 @lru_cache(maxsize=8)
 def teapot_geometry(size: float, grid: int) -> tuple[np.ndarray, np.ndarray]:
-    """freeglut's teapot: each of the 32 patches on its own grid x grid points (float32), with
-    normals dP/dv x dP/du, the collapsed rows of the lid top and the bottom pointing along y."""
+    """freeglut's teapot: each of the 32 patches on its own grid x grid points (float32), in
+    freeglut's order, with normals dP/dv x dP/du, the collapsed rows of the lid top and the
+    bottom pointing along y."""
     t = np.linspace(0.0, 1.0, grid)
     points, d_u, d_v, _ = evaluate_patches(teapot_patches(size), t, t)
     normals = np.cross(d_v, d_u)
@@ -278,6 +297,7 @@ def teapot_geometry(size: float, grid: int) -> tuple[np.ndarray, np.ndarray]:
     normals = np.divide(normals, length, out=np.zeros_like(normals), where=length > 0)
     normals[20:24, 0] = (0.0, 1.0, 0.0)
     normals[28:32, 0] = (0.0, -1.0, 0.0)
+    points, normals = _freeglut_order(points), _freeglut_order(normals)
     vertices = points.reshape(-1, 3).astype(f32)
     normals = normals.reshape(-1, 3).astype(f32)
     vertices.flags.writeable = normals.flags.writeable = False
