@@ -281,38 +281,59 @@ def line_pixels(a, b, width: int = 16, height: int = 16, **state) -> set[tuple[i
     return set(zip(xs.tolist(), ys.tolist()))
 
 
-def test_lines_follow_the_diamond_exit_rule():
-    # Horizontal through pixel centres: from the diamond of (1, 3) to (6, 3), the last excluded.
+def test_lines_draw_llvmpipes_end_pixels():
+    # llvmpipe's rule, worked in its frame y' = 16 - y (framebuffer rows, top first); a, b are
+    # an end's offsets from its pixel centre along the major and minor axis.
+    # Horizontal through centres: the start lies inside its diamond (a = b = 0), which draws
+    # its pixel; the end too, which leaves its pixel out: it moves back to x = 6. Columns 1 .. 5.
     assert line_pixels((1.5, 3.5), (6.5, 3.5)) == {(x, 3) for x in range(1, 6)}
-    # Between two rows (y = 3 exactly): the shift (-eps, -eps^2) puts it in row 2.
+    # Between two rows (y = 3): the parallelogram y in [2.5, 3.5] owns its bottom edge: row 2.
     assert line_pixels((1.0, 3.0), (6.0, 3.0)) == {(x, 2) for x in range(1, 6)}
-    # Ending inside a diamond does not draw it; starting inside one does.
-    assert line_pixels((1.6, 3.5), (4.4, 3.5)) == {(1, 3), (2, 3), (3, 3)}
-    # The 45-degree diagonal through centres: one pixel per column, the end excluded.
-    assert line_pixels((0.5, 0.5), (5.5, 5.5)) == {(i, i) for i in range(5)}
-    # A y-major segment: one pixel per row, at x = 2.5 + (y - 1.5) / 8; at y = 5.5 the line
-    # passes exactly between columns 2 and 3 and the shift by -eps puts it in column 2.
-    assert line_pixels((2.5, 1.5), (3.5, 9.5)) == {(2, 1), (2, 2), (2, 3), (2, 4), (2, 5),
-                                                    (3, 6), (3, 7), (3, 8)}
-    # Width 3 repeats the pixels across the minor axis.
+    # An end on its diamond's edge (a = b = 1/4, |a| + |b| = 1/2) is outside for llvmpipe,
+    # and the segment reaches the centre column (height frac(y') = 3/4 there, within the
+    # pixel): the end pixel (4, 4) is drawn. OpenGL's rule (shifted by -eps) leaves it out.
+    assert line_pixels((2.25, 4.25), (4.75, 4.25)) == {(2, 4), (3, 4), (4, 4)}
+    # y-major, the start on its diamond's edge (a = b = 1/4) and past its centre row in the
+    # direction of travel: not drawn, row 5 stays empty (OpenGL's rule draws (4, 5)). The end
+    # (1.75, 1.5) lies inside its diamond, so it moves back to y = 2 (x = 1.75 + 0.4, snapped
+    # to 2 + 38/256): rows 2 .. 4, at x = 2.55, 3.35, 4.15 -> columns 2, 3, 4.
+    assert line_pixels((4.75, 5.25), (1.75, 1.5)) == {(2, 2), (3, 3), (4, 4)}
+    # The moved end nudges the slope: the end (7.75, 4.375) lies inside its diamond, moves
+    # back to x = 7, its y' 11.85 snapped to 11 + 218/256 (y = 4 + 38/256). At x = 6.5 the
+    # snapped segment passes y = 3.9989, not 4: row 3 (OpenGL's rule takes row 4).
+    assert line_pixels((5.25, 3.625), (7.75, 4.375)) == {(5, 3), (6, 3)}
+    # Width 3 repeats the pixels across the minor axis, the end column excluded as above.
     assert line_pixels((1.5, 5.5), (4.5, 5.5), line_width=3) == \
         {(x, y) for x in range(1, 4) for y in (4, 5, 6)}
 
 
 def test_wide_lines_cover_the_pixel_centres_within_half_the_width():
-    # Width W (rounded to an integer) covers the centres y + 1/2 in [v - W/2, v + W/2) of the
-    # line's height v, as llvmpipe: v = 5.25, W = 2 -> [4.25, 6.25): rows 4 and 5.
+    # Width W (rounded to an integer) covers the centres within W/2 of the line's height v,
+    # as llvmpipe's parallelogram: v = 5.25, W = 2 -> [4.25, 6.25): rows 4 and 5.
     assert line_pixels((1.5, 5.25), (4.5, 5.25), line_width=2) == \
         {(x, y) for x in range(1, 4) for y in (4, 5)}
     # v = 5.75, W = 4 (from 3.5, rounded): [3.75, 7.75): rows 4 .. 7.
     assert line_pixels((1.5, 5.75), (4.5, 5.75), line_width=3.5) == \
         {(x, y) for x in range(1, 4) for y in range(4, 8)}
-    # At an exact centre v = 5.5 and W = 2: [4.5, 6.5) holds the centres of rows 4 and 5.
+    # At an exact centre v = 5.5 and W = 2: the bottom edge y = 4.5 owns its centres, the top
+    # edge y = 6.5 not: rows 4 and 5.
     assert line_pixels((1.5, 5.5), (4.5, 5.5), line_width=2) == \
         {(x, y) for x in range(1, 4) for y in (4, 5)}
-    # A y-major line at x = 3.25, W = 2: columns 2 and 3.
+    # A y-major line at x = 3.25, W = 2: columns 2 and 3; the end (y = 4.5, inside its
+    # diamond) moves back to y = 4.
     assert line_pixels((3.25, 1.5), (3.25, 4.5), line_width=2) == \
         {(x, y) for x in (2, 3) for y in range(1, 4)}
+    # Sloped long edges own centres by the triangles' rule. Slope 1/2, W = 3, v = 2 + i / 2 in
+    # column i: where v - 3/2 and v + 3/2 are both centres (even i), the rising line's upper
+    # edge owns its centre and the lower one not, (v - 3/2, v + 3/2]; the falling line
+    # (v = 6 - i / 2) the other way round, [v - 3/2, v + 3/2). Both ends lie inside their
+    # diamonds: the start column 1 is drawn, the end's column 7 (centre 7.5 > 7.25) is not.
+    rising = {1: 1, 2: 2, 3: 2, 4: 3, 5: 3, 6: 4}                 # column: lowest row
+    falling = {1: 4, 2: 3, 3: 3, 4: 2, 5: 2, 6: 1}
+    assert line_pixels((1.25, 2.375), (7.25, 5.375), line_width=3) == \
+        {(x, y) for x, low in rising.items() for y in range(low, low + 3)}
+    assert line_pixels((1.25, 5.625), (7.25, 2.625), line_width=3) == \
+        {(x, y) for x, low in falling.items() for y in range(low, low + 3)}
 
 
 def test_lines_interpolate_colour_and_are_clipped():
@@ -328,6 +349,18 @@ def test_lines_interpolate_colour_and_are_clipped():
     # is perspective-correct, (s / 4) / ((1 - s) / 1 + s / 4).
     s = (np.arange(16) + 0.5 - 0.5) / (32.0 - 0.5)
     assert np.allclose(fb.color[8, :, 0], (s / 4) / ((1 - s) + s / 4), atol=1e-6)
+    # Along the major axis only (llvmpipe's wide-line formula): a whole column takes one colour,
+    # t = (x_c - 2.75) / 8 at its centre x_c. The start (2.75, 4.5) lies inside its diamond, to
+    # the right of the centre: it moves back to x = 2, and column 2 gets the colour extrapolated
+    # to t = -1/32. The end (10.75, 8.5) moves back to x = 10: columns 2 .. 9.
+    fb = Framebuffer(16, 16)
+    colors = np.array([[0.5, 0, 0, 1], [1, 0, 0, 1]])
+    draw_lines(fb, RasterState(depth_test=False, line_width=3),
+               window_clip([(2.75, 4.5), (10.75, 8.5)], 16, 16), colors, [[0, 1]])
+    ys, xs = np.nonzero(fb.color[..., 3] > 0)
+    assert sorted(set(xs.tolist())) == list(range(2, 10)) and len(xs) == 3 * 8
+    assert np.allclose(fb.color[ys, xs, 0], 0.5 + 0.5 * (xs + 0.5 - 2.75) / 8, atol=1e-6)
+    assert np.isclose(fb.color[4, 2, 0], 0.5 - 0.5 / 32, atol=1e-6)
 
 
 def test_points_are_squares_of_the_point_size():

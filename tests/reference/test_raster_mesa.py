@@ -205,14 +205,52 @@ def test_fill_rule_matches_mesa_exactly():
     assert np.array_equal(fb.color[..., 0] > 0, mesa)
 
 
-def test_lines_match_mesa_but_for_end_pixels():
-    """llvmpipe approximates the diamond-exit rule; a segment may differ by an end pixel."""
-    size = 256
-    ends = _cells(np.random.default_rng(12).uniform(0.5, 15.5, size=(256, 2, 2)))
-    fb = Framebuffer(size, size)
-    draw_lines(fb, RasterState(depth_test=False), _window_clip(ends, size),
-               np.ones((2 * 256, 4)), np.arange(2 * 256).reshape(-1, 2))
-    ours, mesa = fb.color[..., 0] > 0, _mesa_white(size, lambda GL: GL.GL_LINES, ends)
-    cells = lambda m: m.reshape(16, 16, 16, 16).swapaxes(1, 2).reshape(256, 256)  # noqa: E731
-    differing = (cells(ours) != cells(mesa)).sum(axis=1)
-    assert (differing == 0).mean() >= 0.95 and differing.max() <= 2
+def _segment_ends(rng: np.random.Generator, count: int, cell: int) -> np.ndarray:
+    """`count` segments (count, 2, 2) inside a cell, 6 pixels from its sides: random ones and
+    45-degree diagonals, in every direction, with their ends at random floats, integers or
+    half-integers (the pixel corners and centres of gluOrtho2D programs)."""
+    kind = rng.integers(0, 3, size=(count, 1, 1))
+
+    def on_grid(values: np.ndarray) -> np.ndarray:
+        return np.where(kind == 1, np.round(values),
+                        np.where(kind == 2, np.floor(values) + 0.5, values))
+
+    ends = on_grid(rng.uniform(6, cell - 6, size=(count, 2, 2)))
+    centre = on_grid(rng.uniform(12, cell - 12, size=(count, 1, 2)))
+    half = rng.uniform(1, 6, size=(count, 1, 1)) * rng.choice([-1, 1], size=(count, 1, 2))
+    half = np.where(kind > 0, np.round(half), half)
+    diagonal = (rng.random(count) < 0.25)[:, None, None]
+    return np.where(diagonal, centre + np.array([-1, 1]).reshape(1, 2, 1) * half, ends)
+
+
+def test_lines_match_mesa_exactly():
+    """384 random segments, widths 1 to 5.5, each alone in a 32 x 32 cell: the same pixels as
+    Mesa's (llvmpipe's end-pixel rule and parallelogram), colours within 1/255."""
+    size, cell, count = 256, 32, 64
+    rng = np.random.default_rng(12)
+    for width in (1.0, 2.0, 2.5, 3.0, 4.0, 5.5):
+        # ends representable in float32: Mesa rounds glVertex2d to float32, ties stay ties
+        ends = _cells(_segment_ends(rng, count, cell), cell).astype(np.float32).astype(float)
+        colors = rng.uniform(0.1, 1.0, size=(2 * count, 3))
+        fb = Framebuffer(size, size)
+        draw_lines(fb, RasterState(depth_test=False, line_width=width), _window_clip(ends, size),
+                   colors, np.arange(2 * count).reshape(-1, 2))
+        ours = np.rint(np.clip(fb.color[..., :3], 0, 1) * 255).astype(int)
+
+        def draw() -> None:
+            from OpenGL import GL
+
+            GL.glMatrixMode(GL.GL_PROJECTION)
+            GL.glOrtho(0, size, 0, size, -1, 1)
+            GL.glLineWidth(width)
+            GL.glBegin(GL.GL_LINES)
+            for (x, y), color in zip(ends.reshape(-1, 2), colors):
+                GL.glColor3d(*color)
+                GL.glVertex2d(x, y)
+            GL.glEnd()
+
+        mesa = oracles.mesa_render(size, size, draw)[::-1, :, :3].astype(int)
+        drawn = mesa.max(axis=-1) > 0
+        assert drawn.sum() > 300 * width
+        assert np.array_equal(ours.max(axis=-1) > 0, drawn), f"width {width}"
+        assert np.abs(ours - mesa)[drawn].max() <= 1, f"width {width}"
