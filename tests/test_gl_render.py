@@ -205,3 +205,14 @@ def test_lines_and_points_are_drawn_with_their_widths(ctx) -> None:
     gl.glVertex2f(1.0, 0.1)
     gl.glEnd()
     assert (ctx.rgba8()[..., 0] > 0).sum(axis=1).tolist() == [0, 0, 0, 0, 9, 0, 0, 0, 0]
+
+
+def test_buffers_start_as_osmesas_so_depth_testing_before_a_depth_clear_draws_nothing(ctx) -> None:
+    assert not ctx.rgba8().any()                     # colour 0, alpha 0
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glColor3f(1.0, 0.5, 0.25)
+    square(z=0.5)                                    # window z 0.375 is not < 0: nothing
+    assert not ctx.rgba8()[..., :3].any()
+    gl.glClear(gl.GL_DEPTH_BUFFER_BIT)               # depth 1 from here on
+    square(z=0.5)
+    assert centre(ctx).tolist() == [255, byte(0.5), byte(0.25), 255]

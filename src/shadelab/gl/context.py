@@ -1,6 +1,7 @@
 """Context: an offscreen RGBA8 framebuffer with a depth buffer and all OpenGL 1.x state.
 
-Creating a Context makes it current; the GL functions act on the current context. Colours are
+Creating a Context makes it current; the GL functions act on the current context. Its buffers
+start as OSMesa's do, colour and depth all zero. Colours are
 held as floats and read back as round(255 * clamp(c, 0, 1)), which is what an RGBA8 buffer
 stores, since nothing in OpenGL 1.x fixed function without blending reads the buffer back.
 """
@@ -28,7 +29,7 @@ class Context:
     """OpenGL state and an offscreen `width` x `height` RGBA8 + 24-bit depth framebuffer."""
 
     def __init__(self, width: int, height: int) -> None:
-        self.framebuffer = Framebuffer(width, height)
+        self.framebuffer = offscreen_buffer(width, height)
         self.error = C.GL_NO_ERROR
         self.in_begin = False
         self.begin_mode = C.GL_POINTS
@@ -62,7 +63,7 @@ class Context:
         """A new, cleared framebuffer of another size (the window was resized); the viewport
         is left as it is, as in OpenGL."""
         self.flush()
-        self.framebuffer = Framebuffer(width, height)
+        self.framebuffer = offscreen_buffer(width, height)
 
     def make_current(self) -> None:
         """Make the GL functions act on this context."""
@@ -132,6 +133,15 @@ class Context:
         everything pending."""
         self.flush()
         return quantize(self.framebuffer.color)
+
+
+def offscreen_buffer(width: int, height: int) -> Framebuffer:
+    """A new colour and depth buffer as OSMesa makes one: all zeros, depth too (OpenGL leaves
+    the initial contents undefined; a program that depth-tests without clearing depth then
+    draws nothing, on Mesa and here alike)."""
+    framebuffer = Framebuffer(width, height)
+    framebuffer.depth.fill(0.0)
+    return framebuffer
 
 
 def quantize(color: np.ndarray) -> np.ndarray:
