@@ -90,3 +90,18 @@ def test_shade_takes_sides_once_for_all_or_per_point() -> None:
                                       global_ambient=(0, 0, 0)).color, [[1, 0, 0], [0, 0, 0]])
     with pytest.raises(ValueError, match="sides must be one value or one per point"):
         lighting.shade(points, normals, lights, material, sides=[0, 1, 0])
+
+
+def test_single_precision_clip_coordinates_are_mesas_float32_products() -> None:
+    # glOrtho(0, 96, 0, 96, -1, 1): 2/96 is inexact in float32, so x = 47.5 lands a little off
+    # the float64 value; the float32 result is x * m00 + y * m01 + z * m02 + w * m03 summed in
+    # that order in float32, with the matrix itself rounded to float32.
+    projection = transform.ortho(0.0, 96.0, 0.0, 96.0, -1.0, 1.0)
+    vertex = np.array([[47.5, 7.25, 0.0, 1.0]])
+    f = np.float32
+    m00, m03 = f(2.0 / 96.0), f(-1.0)
+    expected_x = f(f(f(f(47.5) * m00) + f(f(7.25) * f(0.0))) + f(0.0) * f(0.0)) + f(1.0) * m03
+    single = to_eye(vertex, None, transform.identity(), projection, single=True)[2]
+    double = to_eye(vertex, None, transform.identity(), projection)[2]
+    assert single[0, 0] == float(expected_x) and single[0, 0] != double[0, 0]
+    assert np.allclose(single, double, atol=1e-6)

@@ -596,3 +596,48 @@ def test_glut_teapot_draws_freeglut_primitives_in_freeglut_order(wire: bool) -> 
     ours = window[items]
     assert ours.shape == mesa[0].shape
     assert np.abs(ours - mesa[0]).max() < 0.06  # pixels (depth: a fraction of the range)
+
+
+def _random_segments(GL, size: int, seed: int) -> None:
+    """Lines of widths 1 to 5.5 with ends on pixel centres, corners and edges and in between, in
+    pixel coordinates of a window whose size is not a power of two (the ortho matrix is then
+    inexact in float32, and ends on ties fall where float32 puts them)."""
+    rng = np.random.default_rng(seed)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glOrtho(0, size, 0, size, -1, 1)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glClearColor(0, 0, 0, 0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    cells = size // 20
+    for k in range(cells * cells):
+        ox, oy = 20 * (k % cells), 20 * (k // cells)
+        ends = np.round(rng.uniform(4, 16, size=(2, 2)) * 2) / 2
+        if rng.integers(0, 3) == 0:
+            ends = ends + rng.uniform(-0.3, 0.3, size=(2, 2))
+        GL.glLineWidth(float(rng.choice([1.0, 2.0, 2.5, 3.0, 4.0])))
+        GL.glBegin(GL.GL_LINES)
+        for (x, y), shade in zip(ends, (0.3, 1.0)):
+            GL.glColor3f(shade, 1.0 - shade, 0.5)
+            GL.glVertex2f(ox + x, oy + y)
+        GL.glEnd()
+    GL.glFlush()
+
+
+def test_lines_in_pixel_coordinates_of_an_odd_sized_window_match_mesa() -> None:
+    from OpenGL import GL
+
+    from shadelab import gl
+
+    size = 160
+    mesa = mesa_render(size, size, lambda: _random_segments(GL, size, 5))[..., :3]
+    ctx = gl.Context(size, size)
+    _random_segments(gl, size, 5)
+    ours = ctx.rgba8()[::-1, :, :3]
+    ctx.release()
+    mesa_drawn, ours_drawn = drawn(mesa), drawn(ours)
+    differing = (mesa_drawn != ours_drawn).sum()
+    print(f"\nlines, {size} x {size}: {differing} of {mesa_drawn.sum()} drawn pixels differ")
+    assert differing <= 0.02 * mesa_drawn.sum()  # ends on exact ties (was 2.9 % in float64)
+    assert near(ours_drawn, mesa_drawn).all() and near(mesa_drawn, ours_drawn).all()

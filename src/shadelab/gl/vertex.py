@@ -59,15 +59,16 @@ def widen(values: np.ndarray, tail: tuple[float, float, float, float]) -> np.nda
 def eye_space(ctx, positions: np.ndarray, normals: np.ndarray | None
               ) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
     """Eye-space points (N, 3), normals (N, 3; None when not given) with GL_NORMALIZE /
-    GL_RESCALE_NORMAL applied, and clip coordinates (N, 4) of positions (N, 4): the
-    rasterizer's vertex stage, into the context's scratch buffers."""
+    GL_RESCALE_NORMAL applied, and clip coordinates (N, 4) of positions (N, 4), these in
+    float32 as Mesa computes them: the rasterizer's vertex stage, into the context's scratch
+    buffers."""
     modelview = ctx.matrices.modelview()
     unit, divisor = bool(ctx.caps[C.GL_NORMALIZE]), 1.0
     if not unit and ctx.caps[C.GL_RESCALE_NORMAL]:
         scale = float(np.linalg.norm(transform.normal_matrix(modelview)[:, 2]))
         divisor = scale if scale > 1e-6 else 1.0
     return to_eye(positions, normals, modelview, ctx.matrices.projection(), unit=unit,
-                  divisor=divisor, scratch=ctx.scratch)
+                  divisor=divisor, single=True, scratch=ctx.scratch)
 
 
 class Materials:

@@ -32,8 +32,9 @@ interpolated linearly in the same way.
 
 Against Mesa, 4800 of 4800 random segments (widths 1 to 5.5, in a 128 x 128 window) cover the
 same pixels with colours within 1/255. When the viewport is not a power of two, Mesa's float32
-vertex transform (matrices and all) can move an end that sits on a tie off it; shadelab's clip
-coordinates are float64, so such ends can differ.
+vertex transform (matrices and all) moves an end that sits on a tie slightly off it; shadelab.gl
+computes its clip coordinates in float32 as Mesa does, which resolves most such ends alike
+(97-98 % of random segments at 96 x 96 and 160 x 160), not all.
 """
 
 from __future__ import annotations

@@ -21,9 +21,11 @@ from ..scratch import Scratch, array_in
 
 @njit(cache=True, parallel=True)
 def _to_eye(vertices: np.ndarray, normals: np.ndarray, view: np.ndarray,
-            normal_matrix: np.ndarray, projection: np.ndarray, unit: bool, divisor: float,
-            points: np.ndarray, eye_normals: np.ndarray, clip: np.ndarray) -> None:
+            normal_matrix: np.ndarray, projection: np.ndarray, mvp32: np.ndarray, unit: bool,
+            divisor: float, points: np.ndarray, eye_normals: np.ndarray,
+            clip: np.ndarray) -> None:
     with_normals = normals.shape[0] == vertices.shape[0]
+    single = mvp32.shape[0] == 4
     for i in prange(vertices.shape[0]):
         x, y, z = vertices[i, 0], vertices[i, 1], vertices[i, 2]
         w = vertices[i, 3] if vertices.shape[1] == 4 else 1.0
@@ -31,9 +33,15 @@ def _to_eye(vertices: np.ndarray, normals: np.ndarray, view: np.ndarray,
             points[i, r] = view[r, 0] * x + view[r, 1] * y + view[r, 2] * z + view[r, 3] * w
         ex, ey, ez = points[i, 0], points[i, 1], points[i, 2]
         ew = view[3, 0] * x + view[3, 1] * y + view[3, 2] * z + view[3, 3] * w
-        for r in range(4):
-            clip[i, r] = (projection[r, 0] * ex + projection[r, 1] * ey + projection[r, 2] * ez
-                          + projection[r, 3] * ew)
+        if single:
+            xs, ys, zs, ws = np.float32(x), np.float32(y), np.float32(z), np.float32(w)
+            for r in range(4):
+                clip[i, r] = (((xs * mvp32[r, 0] + ys * mvp32[r, 1]) + zs * mvp32[r, 2])
+                              + ws * mvp32[r, 3])
+        else:
+            for r in range(4):
+                clip[i, r] = (projection[r, 0] * ex + projection[r, 1] * ey
+                              + projection[r, 2] * ez + projection[r, 3] * ew)
         if with_normals:
             nx, ny, nz = normals[i, 0], normals[i, 1], normals[i, 2]
             length = 0.0
@@ -47,9 +55,19 @@ def _to_eye(vertices: np.ndarray, normals: np.ndarray, view: np.ndarray,
                     eye_normals[i, r] /= by
 
 
+def single_precision_mvp(projection: np.ndarray, view: np.ndarray) -> np.ndarray:
+    """projection @ view composed in float32, each entry summed in order, as Mesa composes
+    its modelview-projection matrix."""
+    p, m = projection.astype(np.float32), view.astype(np.float32)
+    mvp = p[:, 0, None] * m[None, 0, :]
+    for k in range(1, 4):
+        mvp = mvp + p[:, k, None] * m[None, k, :]
+    return np.ascontiguousarray(mvp)
+
+
 def to_eye(vertices: np.ndarray, normals: np.ndarray | None, view: np.ndarray,
            projection: np.ndarray, *, unit: bool = True, divisor: float = 1.0,
-           scratch: Scratch | None = None
+           single: bool = False, scratch: Scratch | None = None
            ) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
     """Eye-space points (V, 3), eye-space normals (V, 3) (by the inverse transpose of the view
     matrix; None without normals) and clip coordinates (V, 4) of vertices (V, 3) or, with w,
@@ -57,8 +75,11 @@ def to_eye(vertices: np.ndarray, normals: np.ndarray | None, view: np.ndarray,
 
     The normals are made unit length (`unit`) or divided by `divisor` (1: left as they come
     out, as OpenGL without GL_NORMALIZE). Eye points are (x, y, z) of the eye-space vertex,
-    not divided by its w, as Mesa's fixed-function program uses them. With `scratch` the
-    arrays are its buffers "eye", "eye_normals" and "clip" (reused by the next call).
+    not divided by its w, as Mesa's fixed-function program uses them. With `single` the clip
+    coordinates are Mesa's: the vertex, in float32, times the float32 modelview-projection
+    matrix (`single_precision_mvp`), so that vertices on pixel centres and edges fall on the
+    same side of them as on Mesa. With `scratch` the arrays are its buffers "eye",
+    "eye_normals" and "clip" (reused by the next call).
     """
     n = len(vertices)
     points, clip = array_in(scratch, "eye", (n, 3)), array_in(scratch, "clip", (n, 4))
@@ -67,8 +88,9 @@ def to_eye(vertices: np.ndarray, normals: np.ndarray | None, view: np.ndarray,
             np.zeros((0, 3)) if normals is None else np.ascontiguousarray(normals, np.float64),
             np.ascontiguousarray(view, dtype=np.float64),
             np.ascontiguousarray(transform.normal_matrix(view)),
-            np.ascontiguousarray(projection, dtype=np.float64), unit, float(divisor), points,
-            eye_normals, clip)
+            np.ascontiguousarray(projection, dtype=np.float64),
+            single_precision_mvp(projection, view) if single else np.zeros((0, 4), np.float32),
+            unit, float(divisor), points, eye_normals, clip)
     return points, (eye_normals if normals is not None else None), clip
 
 
