@@ -442,3 +442,13 @@ def test_polygon_offset_pushes_depth_by_the_slope_and_units():
     draw_triangles(fb, RasterState(offset_line=True, offset_factor=2.0), clip, WHITE, None,
                    [[0, 1, 2]])                                      # fill: no offset
     assert fb.depth[5, 3] == np.float32(round((0.25 + 0.035) * (2 ** 24 - 1)) / (2 ** 24 - 1))
+
+
+def test_a_wide_line_leaving_the_window_ends_where_its_centre_line_leaves():
+    # y = 10 + (x - 2) / 4 leaves the 32 x 16 window through its top edge at x = 26: clipped at
+    # the viewport (as llvmpipe clips lines), the 5-pixel-wide line stops there, although its
+    # lower half would still cover rows 14 and 15 of columns 27 to 31.
+    pixels = line_pixels((2.0, 10.0), (30.0, 17.0), width=32, height=16, line_width=5)
+    columns = {x for x, _ in pixels}
+    assert max(columns) <= 26 and {20, 24} <= columns
+    assert {(24, y) for y in (13, 14, 15)} <= pixels

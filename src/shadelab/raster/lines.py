@@ -237,6 +237,9 @@ def _raster(bin_start: np.ndarray, items: np.ndarray, worker_start: np.ndarray,
                                scratch, rgb)
 
 
+VIEWPORT = np.ones(2)  # the guard band's factors (x, y) that make it the viewport itself
+
+
 def window_ends(vertices: Vertices, segments: np.ndarray, height: int) -> np.ndarray:
     """Unsnapped window coordinates (S, 4: ax, ay, bx, by) of the segments' ends, for the
     end-pixel decisions. Computed in float32 as llvmpipe's vertex stage does, x / w times the
@@ -295,18 +298,26 @@ def draw_lines(fb: Framebuffer, state: RasterState, clip: np.ndarray, colors: np
             raise RasterError(f"provoking has {len(provoking)} entries for {len(segs)} segments")
     cfg, columns = fragment_config(state, n, [(F.F_COL_FRONT, rgba)], None, aovs, fb, flat, False)
     vertices = make_vertices(fb, state, clip, columns)
-    ca, cb = vertices.codes[segs[:, 0]], vertices.codes[segs[:, 1]]
+    segs, keep = clip_to_view(vertices, segs)
+    raster_segments(fb, state, vertices, segs, np.zeros(len(segs), dtype=np.int8),
+                    provoking[keep], np.zeros(len(segs)), cfg, targets(fb, None))
+
+
+def clip_to_view(vertices: Vertices, segments: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The segments (S, 2) cut to the view volume, the viewport's sides included (not the
+    guard band, unlike triangles: llvmpipe clips lines there, which decides where a wide line
+    leaving the window ends), with the vertices clipping makes appended to `vertices`; and the
+    mask (S,) of the segments kept, for their other per-segment arrays."""
+    ca, cb = vertices.codes[segments[:, 0]], vertices.codes[segments[:, 1]]
     keep = (ca & cb & OC_FRUSTUM) == 0
-    candidates = np.flatnonzero(keep & (((ca | cb) & OC_CLIP) != 0))
+    candidates = np.flatnonzero(keep & (((ca | cb) & (OC_CLIP | OC_FRUSTUM)) != 0))
     if len(candidates):
         rows, nfx, nfy, nz, nq = vertices.new_vertex_buffers(2 * len(candidates))
         visible = np.empty(len(candidates), dtype=np.bool_)
-        segs = segs.copy()
-        added = clip_segments(candidates, segs, vertices.clip, vertices.attrs, vertices.guard,
+        segments = segments.copy()
+        added = clip_segments(candidates, segments, vertices.clip, vertices.attrs, VIEWPORT,
                               vertices.viewport, vertices.depth_range, rows, nfx, nfy, nz, nq,
-                              segs, visible)
+                              segments, visible)
         vertices.append(rows[:added], nfx[:added], nfy[:added], nz[:added], nq[:added])
         keep[candidates] = visible
-    segs, provoking = segs[keep], provoking[keep]
-    raster_segments(fb, state, vertices, segs, np.zeros(len(segs), dtype=np.int8), provoking,
-                    np.zeros(len(segs)), cfg, targets(fb, None))
+    return segments[keep], keep

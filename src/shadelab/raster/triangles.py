@@ -23,7 +23,7 @@ from .binning import TILE, chunk_count, count_pieces, make_bins, tile_grid
 from .clip import MAX_POLYGON, clip_triangles
 from .framebuffer import DEPTH_MAX, Framebuffer, quantize_depth
 from .fragment import blend_color, depth_passes, plain, write_fragment
-from .lines import raster_segments
+from .lines import clip_to_view, raster_segments
 from .pipeline import (AOVInputs, PhongInputs, Targets, Vertices, clip_array, colors_array,
                        fragment_config, index_array, make_vertices, targets)
 from .points import raster_points
@@ -247,8 +247,9 @@ def _outlines(fb: Framebuffer, state: RasterState, vertices: Vertices, prims: Pr
         colour_of = provoking[source[k]] if len(provoking) else source[k]
         if mode == MODE_LINE:
             segments = np.stack([prims.triangles[k, e], prims.triangles[k, (e + 1) % 3]], axis=1)
-            raster_segments(fb, state, vertices, segments, prims.facing[k], colour_of, z_offset,
-                            cfg, out)
+            segments, kept = clip_to_view(vertices, segments)
+            raster_segments(fb, state, vertices, segments, prims.facing[k][kept],
+                            colour_of[kept], z_offset[kept], cfg, out)
         else:
             raster_points(fb, state, vertices, prims.triangles[k, e], prims.facing[k], colour_of,
                           z_offset, cfg, out)
