@@ -452,3 +452,21 @@ def test_a_wide_line_leaving_the_window_ends_where_its_centre_line_leaves():
     columns = {x for x, _ in pixels}
     assert max(columns) <= 26 and {20, 24} <= columns
     assert {(24, y) for y in (13, 14, 15)} <= pixels
+
+
+def test_unfilled_polygons_are_clipped_at_the_viewport_and_show_its_new_vertices():
+    # Mode "point", size 3, triangle (-8, 4), (12, 4), (12, 12) in a 16 x 16 window: clipped at
+    # x = 0 (as llvmpipe's draw pipeline clips unfilled polygons), it gains B = (0, 4), which
+    # starts what is left of the flagged edge v0 -> v1 and so is drawn, and A = (0, 7.2), which
+    # starts the clip-made edge A -> B and is not. Points are 3 x 3 around the pixel holding
+    # the vertex: B's is (-1..1, 3..5), visible in columns 0 and 1.
+    fb = Framebuffer(16, 16)
+    corners = [(-8.0, 4.0), (12.0, 4.0), (12.0, 12.0)]
+    draw_triangles(fb, RasterState(depth_test=False, polygon_mode=("point", "point"),
+                                   point_size=3), window_clip(corners, 16, 16), WHITE, None,
+                   [[0, 1, 2]])
+    ys, xs = np.nonzero(fb.color[..., 0] > 0)
+    pixels = set(zip(xs.tolist(), ys.tolist()))
+    around = lambda x, y: {(x + i, y + j) for i in (-1, 0, 1) for j in (-1, 0, 1)}  # noqa: E731
+    assert pixels == (around(0, 4) | around(12, 4) | around(12, 12)) & \
+        {(x, y) for x in range(16) for y in range(16)}

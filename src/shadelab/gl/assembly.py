@@ -9,8 +9,8 @@ mark the edges of the original polygons, which polygon mode GL_LINE draws.
 
 Mesa splits GL_QUADS along the other diagonal, (0, 1, 3), (1, 2, 3): quads drawn by
 glDrawElements (its index translation), every quad under GL_FLAT when the colours vary (each
-triangle then ends at the quad's provoking vertex) or under an unfilled polygon mode, and the quads of a primitive that needs
-clipping (`pipeline_quads`). Their mode is then QUADS_13.
+triangle then ends at the quad's provoking vertex) or under an unfilled polygon mode, and the
+quads of a primitive that needs clipping (`pipeline_quads`). Their mode is then QUADS_13.
 
 Primitives are decomposed per mode with NumPy, then put back in the order they were given, and
 consecutive primitives of one kind (points, lines, triangles) form one run, drawn in order.
@@ -26,8 +26,8 @@ from . import constants as C
 
 POINTS, LINES, TRIANGLES = "points", "lines", "triangles"
 QUADS_13 = 0x107  # not a GL enum: GL_QUADS split along the diagonal from vertex 1 to vertex 3
-KIND = {QUADS_13: TRIANGLES, C.GL_POINTS: POINTS, C.GL_LINES: LINES, C.GL_LINE_STRIP: LINES, C.GL_LINE_LOOP: LINES,
-        C.GL_TRIANGLES: TRIANGLES, C.GL_TRIANGLE_STRIP: TRIANGLES,
+KIND = {QUADS_13: TRIANGLES, C.GL_POINTS: POINTS, C.GL_LINES: LINES, C.GL_LINE_STRIP: LINES,
+        C.GL_LINE_LOOP: LINES, C.GL_TRIANGLES: TRIANGLES, C.GL_TRIANGLE_STRIP: TRIANGLES,
         C.GL_TRIANGLE_FAN: TRIANGLES, C.GL_QUADS: TRIANGLES, C.GL_QUAD_STRIP: TRIANGLES,
         C.GL_POLYGON: TRIANGLES}
 KINDS = (POINTS, LINES, TRIANGLES)
@@ -68,9 +68,9 @@ def pipeline_quads(prims: list[int], outside: np.ndarray, every: bool) -> list[i
     """The primitives (mode, first, count, ... flat) with GL_QUADS turned into QUADS_13 where
     Mesa splits them so: all of them with `every` (flat shading of varying colours, where each
     triangle must end at the quad's provoking vertex, or a polygon mode other than GL_FILL,
-    which runs Mesa's draw pipeline), else those of a merged primitive with an element outside the view volume
-    (`outside`, per element): Mesa merges back-to-back GL_QUADS primitives into one and sends
-    it through the clipping pipeline when any of its vertices lies outside."""
+    which runs Mesa's draw pipeline), else those of a merged primitive with an element outside
+    the view volume (`outside`, per element): Mesa merges back-to-back GL_QUADS primitives into
+    one and sends it through the clipping pipeline when any of its vertices lies outside."""
     table = np.array(prims, dtype=np.int64).reshape(-1, 3)
     quads = table[:, 0] == C.GL_QUADS
     if not quads.any():

@@ -4,9 +4,10 @@ A window is a shadelab.gl.Context of the requested size. glutSwapBuffers (and, f
 without GLUT_DOUBLE, glFlush / glFinish) presents a frame, except inside the reshape callback
 (GLUT redisplays after it anyway): the frame sink set by `configure` receives it (`shadelab gl`
 saves it). A single-buffered window's frame is what its display callback leaves on the screen,
-so glFlush / glFinish inside that callback present once, when it returns, everything it drew. glutMainLoop runs the offscreen event loop
-(shadelab.gl.glut_loop) until the configured number of frames is presented, then returns, or
-the Tk window (shadelab.gl.tk_window) when configured so.
+so glFlush / glFinish inside that callback present once, when it returns, everything it drew.
+glutMainLoop runs the offscreen event loop (shadelab.gl.glut_loop) until the configured number
+of frames is presented, then returns, or the Tk window (shadelab.gl.tk_window) when configured
+so.
 """
 
 from __future__ import annotations

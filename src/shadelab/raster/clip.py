@@ -19,6 +19,8 @@ PLANES = 7
 MAX_POLYGON = 3 + PLANES  # each plane adds at most one vertex to a convex polygon
 
 
+VIEWPORT = np.ones(2)  # the guard band's factors (x, y) that make it the viewport itself
+
 @njit(cache=True, inline="always")
 def plane_distance(plane: int, row: np.ndarray, gx: float, gy: float) -> float:
     """Signed distance (>= 0 inside) of a clip-space vertex row (x, y, z, w, ...) to a plane."""

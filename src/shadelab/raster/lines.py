@@ -46,7 +46,7 @@ from numba import njit, prange
 
 from . import fragment as F
 from .binning import TILE, bin_boxes, clamped_boxes
-from .clip import clip_segments
+from .clip import VIEWPORT, clip_segments
 from .framebuffer import Framebuffer, quantize_depth
 from .fragment import blend_color, depth_passes, plain, write_fragment
 from .pipeline import (AOVInputs, Targets, Vertices, clip_array, colors_array, fragment_config,
@@ -235,9 +235,6 @@ def _raster(bin_start: np.ndarray, items: np.ndarray, worker_start: np.ndarray,
                                width, z, q, attrs, cfg, color, depth, ids, normals, terms,
                                eye_depth, lights, material, ambient, viewer, visibility, alpha,
                                scratch, rgb)
-
-
-VIEWPORT = np.ones(2)  # the guard band's factors (x, y) that make it the viewport itself
 
 
 def window_ends(vertices: Vertices, segments: np.ndarray, height: int) -> np.ndarray:

@@ -117,11 +117,12 @@ def triangle_box(a: int, b: int, c: int, fx: np.ndarray, fy: np.ndarray, bounds:
 @njit(cache=True, parallel=True)
 def classify_triangles(triangles: np.ndarray, fx: np.ndarray, fy: np.ndarray,
                        codes: np.ndarray, cull: int, front_ccw: bool, filled: int,
-                       bounds: np.ndarray, tiles_x: int, kind: np.ndarray, facing: np.ndarray,
-                       box: np.ndarray, counts: np.ndarray) -> None:
-    """Per triangle: dropped (outside, culled, no area), drawn as is, or to be clipped; the
-    pixel box of those drawn filled (`filled` bit f: facing f is filled) and, per chunk of
-    triangles (counts.shape[0] of them), how many boxes touch each tile."""
+                       clip_bits: int, bounds: np.ndarray, tiles_x: int, kind: np.ndarray,
+                       facing: np.ndarray, box: np.ndarray, counts: np.ndarray) -> None:
+    """Per triangle: dropped (outside, culled, no area), drawn as is, or to be clipped (a
+    vertex with one of `clip_bits`); the pixel box of those drawn filled (`filled` bit f:
+    facing f is filled) and, per chunk of triangles (counts.shape[0] of them), how many boxes
+    touch each tile."""
     chunks, n = counts.shape[0], triangles.shape[0]
     for chunk in prange(chunks):
         for t in range(n * chunk // chunks, n * (chunk + 1) // chunks):
@@ -132,7 +133,7 @@ def classify_triangles(triangles: np.ndarray, fx: np.ndarray, fy: np.ndarray,
             box[t, 0], box[t, 2] = 0, -1
             if ca & cb & cc & OC_FRUSTUM:
                 continue
-            if (ca | cb | cc) & OC_CLIP:
+            if (ca | cb | cc) & clip_bits:
                 kind[t] = KIND_CLIP
                 continue
             area2 = (fx[b] - fx[a]) * (fy[c] - fy[a]) - (fx[c] - fx[a]) * (fy[b] - fy[a])

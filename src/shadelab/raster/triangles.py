@@ -20,14 +20,15 @@ from numba import njit, prange
 
 from . import fragment as F
 from .binning import TILE, chunk_count, count_pieces, make_bins, tile_grid
-from .clip import MAX_POLYGON, clip_triangles
+from .clip import MAX_POLYGON, VIEWPORT, clip_triangles
 from .framebuffer import DEPTH_MAX, Framebuffer, quantize_depth
 from .fragment import blend_color, depth_passes, plain, write_fragment
 from .lines import clip_to_view, raster_segments
 from .pipeline import (AOVInputs, PhongInputs, Targets, Vertices, clip_array, colors_array,
                        fragment_config, index_array, make_vertices, targets)
 from .points import raster_points
-from .setup import HALF, KIND_CLIP, KIND_DRAW, SUBPIXEL, classify_triangles, triangle_box
+from .setup import (HALF, KIND_CLIP, KIND_DRAW, OC_CLIP, OC_FRUSTUM, SUBPIXEL,
+                    classify_triangles, triangle_box)
 from .state import MODE_FILL, MODE_LINE, MODE_POINT, RasterError, RasterState
 
 
@@ -155,6 +156,9 @@ def _classify(fb: Framebuffer, state: RasterState, vertices: Vertices, tris: np.
               edge_flags: np.ndarray | None) -> tuple[Primitives, np.ndarray, int]:
     """Classify, clip (near, far, guard band), cull, and count the filled triangles' tiles.
 
+    With a polygon mode other than "fill" the triangles are clipped at the viewport's sides
+    instead of the guard band, as llvmpipe's draw pipeline clips them then: the points of mode
+    "point" at clip-made vertices on the window's edge and where "line" edges end depend on it.
     Returns the primitives, the per-chunk tile counts and the tiles across.
     """
     n = len(tris)
@@ -166,9 +170,11 @@ def _classify(fb: Framebuffer, state: RasterState, vertices: Vertices, tris: np.
     front_ccw, cull = state.front_face == "ccw", state.cull_code()
     filled = sum(1 << f for f, mode in enumerate(state.mode_codes()) if mode == MODE_FILL)
     bounds = np.array(state.pixel_bounds(fb.width, fb.height), dtype=np.int64)
+    unfilled = any(mode != MODE_FILL for mode in state.mode_codes())
+    clip_bits, guard = (OC_CLIP | OC_FRUSTUM, VIEWPORT) if unfilled else (OC_CLIP, vertices.guard)
     if n:
         classify_triangles(tris, vertices.fx, vertices.fy, vertices.codes, cull, front_ccw,
-                           filled, bounds, tiles_x, kind, facing, box, counts)
+                           filled, clip_bits, bounds, tiles_x, kind, facing, box, counts)
     candidates = np.flatnonzero(kind == KIND_CLIP)
     flags = edge_flags
     if not len(candidates):
@@ -182,7 +188,7 @@ def _classify(fb: Framebuffer, state: RasterState, vertices: Vertices, tris: np.
     piece_flags = np.empty((len(pieces), 3), dtype=np.bool_)
     piece_facing = np.empty(len(pieces), dtype=np.int8)
     first = np.empty(m + 1, dtype=np.int64)
-    added = clip_triangles(candidates, tris, vertices.clip, vertices.attrs, flags, vertices.guard,
+    added = clip_triangles(candidates, tris, vertices.clip, vertices.attrs, flags, guard,
                            vertices.viewport, vertices.depth_range, cull, front_ccw, rows, nfx,
                            nfy, nz, nq, pieces, piece_flags, piece_facing, first)
     vertices.append(rows[:added], nfx[:added], nfy[:added], nz[:added], nq[:added])
