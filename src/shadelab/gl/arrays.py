@@ -130,13 +130,21 @@ def _typed(setter, gl_type: int, name: str, sized: bool = True):
 
 SUFFIXES = {C.GL_BYTE: "b", C.GL_UNSIGNED_BYTE: "ub", C.GL_SHORT: "s", C.GL_UNSIGNED_SHORT: "us",
             C.GL_INT: "i", C.GL_UNSIGNED_INT: "ui", C.GL_FLOAT: "f", C.GL_DOUBLE: "d"}
-globals().update({
-    f"{setter.__name__}{SUFFIXES[gl_type]}": _typed(setter, gl_type,
-                                                   f"{setter.__name__}{SUFFIXES[gl_type]}",
-                                                   sized=setter is not glNormalPointer)
+
+
+def _typed_helpers() -> dict:
+    """PyOpenGL's typed pointer helpers, one per allowed type: glVertexPointers ...
+    glColorPointerd."""
+    helpers = {}
     for setter, types in ((glVertexPointer, VERTEX_TYPES), (glNormalPointer, NORMAL_TYPES),
-                          (glColorPointer, COLOR_TYPES))
-    for gl_type in types})
+                          (glColorPointer, COLOR_TYPES)):
+        for gl_type in types:
+            name = setter.__name__ + SUFFIXES[gl_type]
+            helpers[name] = _typed(setter, gl_type, name, sized=setter is not glNormalPointer)
+    return helpers
+
+
+globals().update(_typed_helpers())
 
 
 @dataclass
