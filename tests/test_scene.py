@@ -276,6 +276,15 @@ def test_with_settings_validates_overrides():
         s.with_settings(colour=1)
 
 
+def test_with_material_changes_one_material_of_a_copy():
+    s = Scene.load(EXAMPLES / "lecture_sphere.toml")
+    name = next(iter(s.materials))
+    changed = s.with_material(name, shininess=42.0)
+    assert changed.materials[name].shininess == 42.0
+    assert changed.materials[name].diffuse == s.materials[name].diffuse
+    assert s.materials[name].shininess != 42.0          # the original is untouched
+
+
 def test_example_scene_loads():
     s = Scene.load(EXAMPLES / "lecture_sphere.toml")
     assert s.triangle_count() == 4 * 4 ** 4

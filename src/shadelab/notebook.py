@@ -169,7 +169,7 @@ def _render_with(scene: Scene, controls: dict, name: str, light: int, width: int
     """The scene with the controls' values, rendered by the rasterizer."""
     value = {key: control.value for key, control in controls.items()}
     m = scene.materials[name]
-    edited = dataclasses.replace(m, ambient=_scaled(m.ambient, value["ambient"]),
+    edited = scene.with_material(name, ambient=_scaled(m.ambient, value["ambient"]),
                                  diffuse=_scaled(m.diffuse, value["diffuse"]),
                                  specular=_scaled(m.specular, value["specular"]),
                                  shininess=value["shininess"])
@@ -182,7 +182,5 @@ def _render_with(scene: Scene, controls: dict, name: str, light: int, width: int
         lights[light] = dataclasses.replace(
             lit, diffuse=_scaled(lit.diffuse, value["intensity"]),
             specular=_scaled(lit.specular, value["intensity"]), attenuation=attenuation)
-    changed = dataclasses.replace(scene, materials={**scene.materials, name: edited},
-                                  lights=lights)
-    return render(changed, method="raster", shading=value["shading"], width=width,
+    return render(dataclasses.replace(edited, lights=lights), method="raster", shading=value["shading"], width=width,
                   height=height)

@@ -11,7 +11,6 @@ from ..image import Image
 from ..scene import PointLight
 from ..trace import ray_tree as trace_ray_tree
 from .figure import Figure, Panel, load, timed
-from .reflection import with_material
 
 TREE_OBJECT = "glass ball"
 MARK = (1.0, 0.9, 0.0)   # the traced pixel's cross hair
@@ -20,7 +19,7 @@ MARK = (1.0, 0.9, 0.0)   # the traced pixel's cross hair
 def ray_tracing(size: int) -> Figure:
     """Ray casting, + mirrors, + shadow rays, + transmission: one scene, four depths of it."""
     scene = load("whitted.toml", size).with_settings(aovs=True)
-    opaque = with_material(scene, "glass", transmit=0.0)
+    opaque = scene.with_material("glass", transmit=0.0)
     return Figure([
         timed("ray casting", opaque, max_depth=0, shadows=False),
         timed("with mirrors", opaque, shadows=False),

@@ -7,7 +7,6 @@ from __future__ import annotations
 from dataclasses import replace
 
 from ..image import Image
-from ..scene import Scene
 from .figure import Figure, Panel, load, timed
 
 TERMS = ("ambient", "diffuse", "specular")
@@ -16,12 +15,6 @@ BLINN_SHININESS = 50.0
 BLINN_PANELS = (("phong", 1), ("blinn", 1), ("blinn", 4))   # model, factor of the shininess
 LECTURE_LIGHT = dict(ambient=(1.0, 0.0, 0.0), diffuse=(1.0, 0.0, 0.0), specular=(1.0, 1.0, 1.0))
 LECTURE_EMISSION = (0.0, 0.3, 0.3)
-
-
-def with_material(scene: Scene, name: str, **changes: object) -> Scene:
-    """`scene` with material `name` changed."""
-    return replace(scene, materials={**scene.materials,
-                                     name: replace(scene.materials[name], **changes)})
 
 
 def phong_terms(size: int) -> Figure:
@@ -34,7 +27,7 @@ def phong_terms(size: int) -> Figure:
 def shininess(size: int) -> Figure:
     """Shininess alpha from 1 to the metals' 500, and the mirror it tends to, ray traced."""
     scene = load("phong_sphere.toml", size)
-    panels = [timed(f"alpha = {alpha:g}", with_material(scene, "plastic", shininess=alpha),
+    panels = [timed(f"alpha = {alpha:g}", scene.with_material("plastic", shininess=alpha),
                     aovs=True) for alpha in SHININESS]
     return Figure(panels + [timed("mirror (ray traced)", load("mirror_sphere.toml", size),
                                   aovs=True)])
@@ -48,7 +41,7 @@ def blinn_phong(size: int) -> Figure:
         alpha = factor * BLINN_SHININESS
         vectors = "r.v" if model == "phong" else "n.h"
         panels.append(timed(f"{model.capitalize()} ({vectors})^{alpha:g}",
-                            with_material(scene, "plastic", shininess=alpha), specular=model,
+                            scene.with_material("plastic", shininess=alpha), specular=model,
                             aovs=True))
     return Figure(panels)
 
@@ -76,5 +69,5 @@ def opengl(size: int) -> Figure:
     return Figure([
         timed("white light", scene),
         timed("red light0", red),
-        timed("red light0 + emission", with_material(red, name, emission=LECTURE_EMISSION)),
+        timed("red light0 + emission", red.with_material(name, emission=LECTURE_EMISSION)),
     ])

@@ -131,6 +131,11 @@ class Scene:
         parts += [table("[[object]]", entry) for entry in data["object"]]
         atomic_write_text(path, "\n".join(parts))
 
+    def with_material(self, name: str, **changes: object) -> "Scene":
+        """A copy whose material `name` has the given fields replaced."""
+        material = dataclasses.replace(self.materials[name], **changes)
+        return dataclasses.replace(self, materials={**self.materials, name: material})
+
     def with_settings(self, **overrides: object) -> "Scene":
         """A copy whose [render] settings have the given keys replaced (validated)."""
         unknown = set(overrides) - {f.name for f in dataclasses.fields(RenderSettings)}
