@@ -56,9 +56,9 @@ def _split_quads(ctx, geometry: Geometry, clip: np.ndarray) -> list[int]:
     prims = geometry.prims
     if C.GL_QUADS not in prims[0::3]:
         return prims
-    flat = ctx.settings.shade_model == C.GL_FLAT
-    varying = ctx.caps[C.GL_LIGHTING] or bool(np.ptp(geometry.colors, axis=0).any())
-    every = (flat and varying) or any(mode != C.GL_FILL for mode in ctx.settings.polygon_mode)
+    flat_varying = ctx.settings.shade_model == C.GL_FLAT and (
+        ctx.caps[C.GL_LIGHTING] or bool(np.ptp(geometry.colors, axis=0).any()))
+    every = flat_varying or any(mode != C.GL_FILL for mode in ctx.settings.polygon_mode)
     outside = np.any(np.abs(clip[:, :3]) > clip[:, 3:], axis=1)
     return pipeline_quads(prims, outside[geometry.elements], every)
 

@@ -147,22 +147,24 @@ def glShadeModel(ctx, mode: int) -> None:
                                          "GL_FLAT, GL_SMOOTH, GL_PHONG_WIN")
 
 
+def _positive(value: float, call: str, name: str) -> float:
+    """A number > 0 for argument `name` of `call`, or GL_INVALID_VALUE."""
+    value = number(value, f"{call} {name}")
+    if value <= 0:
+        raise invalid_value(name, value, "> 0")
+    return value
+
+
 @command(STATE)
 def glLineWidth(ctx, width: float) -> None:
     """The width of lines in pixels (> 0)."""
-    width = number(width, "glLineWidth width")
-    if width <= 0:
-        raise invalid_value("width", width, "> 0")
-    ctx.settings.line_width = width
+    ctx.settings.line_width = _positive(width, "glLineWidth", "width")
 
 
 @command(STATE)
 def glPointSize(ctx, size: float) -> None:
     """The diameter of points in pixels (> 0)."""
-    size = number(size, "glPointSize size")
-    if size <= 0:
-        raise invalid_value("size", size, "> 0")
-    ctx.settings.point_size = size
+    ctx.settings.point_size = _positive(size, "glPointSize", "size")
 
 
 @command(STATE)

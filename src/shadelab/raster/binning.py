@@ -55,6 +55,15 @@ def count_box(box: np.ndarray, p: int, tiles_x: int, counts: np.ndarray) -> None
 
 
 @njit(cache=True, inline="always")
+def tile_cut(box: np.ndarray, p: int, tile: int, tiles_x: int) -> tuple[int, int, int, int]:
+    """Primitive p's pixel box (x0, y0, x1, y1) cut to tile `tile`; empty (x1 < x0 or
+    y1 < y0) where the primitive's box only touches the tile's bin through another tile."""
+    tx, ty = (tile % tiles_x) * TILE, (tile // tiles_x) * TILE
+    return (max(box[p, 0], tx), max(box[p, 1], ty), min(box[p, 2], tx + TILE - 1),
+            min(box[p, 3], ty + TILE - 1))
+
+
+@njit(cache=True, inline="always")
 def _add(box: np.ndarray, p: int, item: int, tiles_x: int, position: np.ndarray,
          items: np.ndarray) -> None:
     for ty in range(box[p, 1] // TILE, box[p, 3] // TILE + 1):

@@ -45,7 +45,7 @@ import numpy as np
 from numba import njit, prange
 
 from . import fragment as F
-from .binning import TILE, bin_boxes, clamped_boxes
+from .binning import bin_boxes, clamped_boxes, tile_cut
 from .clip import VIEWPORT, clip_segments
 from .framebuffer import Framebuffer, quantize_depth
 from .fragment import blend_color, depth_passes, plain, write_fragment
@@ -225,11 +225,9 @@ def _raster(bin_start: np.ndarray, items: np.ndarray, worker_start: np.ndarray,
         rgb = np.empty(3)
         for i in range(worker_start[k], worker_start[k + 1]):
             tile = worker_tiles[i]
-            tx, ty = (tile % tiles_x) * TILE, (tile // tiles_x) * TILE
             for j in range(bin_start[tile], bin_start[tile + 1]):
                 s = items[j]
-                x0, y0 = max(box[s, 0], tx), max(box[s, 1], ty)
-                x1, y1 = min(box[s, 2], tx + TILE - 1), min(box[s, 3], ty + TILE - 1)
+                x0, y0, x1, y1 = tile_cut(box, s, tile, tiles_x)
                 if x0 <= x1 and y0 <= y1:
                     _rasterize(s, x0, y0, x1, y1, segments, ends, facing, provoking, z_offset,
                                width, z, q, attrs, cfg, color, depth, ids, normals, terms,

@@ -12,7 +12,7 @@ import numpy as np
 from numba import njit, prange
 
 from . import fragment as F
-from .binning import TILE, bin_boxes, clamped_boxes
+from .binning import bin_boxes, clamped_boxes, tile_cut
 from .framebuffer import Framebuffer, quantize_depth
 from .fragment import blend_color, depth_passes, plain, write_fragment
 from .pipeline import (AOVInputs, Targets, Vertices, clip_array, colors_array, fragment_config,
@@ -35,13 +35,13 @@ def _raster(bin_start: np.ndarray, items: np.ndarray, worker_start: np.ndarray,
         rgb = np.empty(3)
         for i in range(worker_start[k], worker_start[k + 1]):
             tile = worker_tiles[i]
-            tx, ty = (tile % tiles_x) * TILE, (tile // tiles_x) * TILE
             for j in range(bin_start[tile], bin_start[tile + 1]):
                 p = items[j]
                 v = points[p]
                 zq = quantize_depth(z[v] + z_offset[p])
-                for y in range(max(box[p, 1], ty), min(box[p, 3], ty + TILE - 1) + 1):
-                    for x in range(max(box[p, 0], tx), min(box[p, 2], tx + TILE - 1) + 1):
+                x0, y0, x1, y1 = tile_cut(box, p, tile, tiles_x)
+                for y in range(y0, y1 + 1):
+                    for x in range(x0, x1 + 1):
                         if depth_passes(func, zq, depth[y, x]):
                             if write_depth:
                                 depth[y, x] = zq

@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit, prange
 
 from . import fragment as F
-from .binning import TILE, chunk_count, count_pieces, make_bins, tile_grid
+from .binning import chunk_count, count_pieces, make_bins, tile_cut, tile_grid
 from .clip import MAX_POLYGON, VIEWPORT, clip_triangles
 from .framebuffer import DEPTH_MAX, Framebuffer, quantize_depth
 from .fragment import blend_color, depth_passes, plain, write_fragment
@@ -132,11 +132,9 @@ def raster_triangles(bin_start: np.ndarray, items: np.ndarray, worker_start: np.
         rgb = np.empty(3)
         for i in range(worker_start[k], worker_start[k + 1]):
             tile = worker_tiles[i]
-            tx, ty = (tile % tiles_x) * TILE, (tile // tiles_x) * TILE
             for j in range(bin_start[tile], bin_start[tile + 1]):
                 p = items[j]
-                x0, y0 = max(box[p, 0], tx), max(box[p, 1], ty)
-                x1, y1 = min(box[p, 2], tx + TILE - 1), min(box[p, 3], ty + TILE - 1)
+                x0, y0, x1, y1 = tile_cut(box, p, tile, tiles_x)
                 if x0 <= x1 and y0 <= y1:
                     _rasterize(p, x0, y0, x1, y1, tris, facing, provoking, fx, fy, z, q, attrs,
                                cfg, z_offset, color, depth, ids, normals, terms, eye_depth, lights,
@@ -170,7 +168,7 @@ def _classify(fb: Framebuffer, state: RasterState, vertices: Vertices, tris: np.
     front_ccw, cull = state.front_face == "ccw", state.cull_code()
     filled = sum(1 << f for f, mode in enumerate(state.mode_codes()) if mode == MODE_FILL)
     bounds = np.array(state.pixel_bounds(fb.width, fb.height), dtype=np.int64)
-    unfilled = any(mode != MODE_FILL for mode in state.mode_codes())
+    unfilled = filled != 0b11
     clip_bits, guard = (OC_CLIP | OC_FRUSTUM, VIEWPORT) if unfilled else (OC_CLIP, vertices.guard)
     if n:
         classify_triangles(tris, vertices.fx, vertices.fy, vertices.codes, cull, front_ccw,

@@ -31,14 +31,14 @@ def _to_eye(vertices: np.ndarray, normals: np.ndarray, view: np.ndarray,
         w = vertices[i, 3] if vertices.shape[1] == 4 else 1.0
         for r in range(3):
             points[i, r] = view[r, 0] * x + view[r, 1] * y + view[r, 2] * z + view[r, 3] * w
-        ex, ey, ez = points[i, 0], points[i, 1], points[i, 2]
-        ew = view[3, 0] * x + view[3, 1] * y + view[3, 2] * z + view[3, 3] * w
         if single:
             xs, ys, zs, ws = np.float32(x), np.float32(y), np.float32(z), np.float32(w)
             for r in range(4):
                 clip[i, r] = (((xs * mvp32[r, 0] + ys * mvp32[r, 1]) + zs * mvp32[r, 2])
                               + ws * mvp32[r, 3])
         else:
+            ex, ey, ez = points[i, 0], points[i, 1], points[i, 2]
+            ew = view[3, 0] * x + view[3, 1] * y + view[3, 2] * z + view[3, 3] * w
             for r in range(4):
                 clip[i, r] = (projection[r, 0] * ex + projection[r, 1] * ey
                               + projection[r, 2] * ez + projection[r, 3] * ew)
